@@ -1,0 +1,388 @@
+#include "shipsim/config.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+namespace shipsim {
+namespace {
+
+namespace po = boost::program_options;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+// Validators: each returns "" when fine, else what is allowed.
+std::function<std::string(const std::string&)> number_in(double lo, double hi, bool lo_open,
+                                                          bool hi_open, bool optional = false) {
+  return [=](const std::string& s) -> std::string {
+    if (optional && s.empty()) return "";
+    double v = 0;
+    std::ostringstream want;
+    want << "a number";
+    if (std::isfinite(lo)) want << (lo_open ? " > " : " >= ") << lo;
+    if (std::isfinite(lo) && std::isfinite(hi)) want << " and";
+    if (std::isfinite(hi)) want << (hi_open ? " < " : " <= ") << hi;
+    if (optional) want << ", or empty for the hull file's value";
+    if (!parse_double(s, v)) return want.str();
+    if (std::isfinite(lo) && (lo_open ? v <= lo : v < lo)) return want.str();
+    if (std::isfinite(hi) && (hi_open ? v >= hi : v > hi)) return want.str();
+    return "";
+  };
+}
+constexpr double kInf = std::numeric_limits<double>::infinity();
+auto positive() { return number_in(0, kInf, true, false); }
+auto non_negative() { return number_in(0, kInf, false, false); }
+auto any_number() { return number_in(-kInf, kInf, false, false); }
+auto optional_positive() { return number_in(0, kInf, true, false, true); }
+auto optional_number() { return number_in(-kInf, kInf, false, false, true); }
+
+std::function<std::string(const std::string&)> integer_in(long long lo, long long hi) {
+  return [=](const std::string& s) -> std::string {
+    const std::string want =
+        "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+    if (s.empty()) return want;
+    errno = 0;
+    char* end = nullptr;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (errno != 0 || end != s.c_str() + s.size() || v < lo || v > hi) return want;
+    return "";
+  };
+}
+std::function<std::string(const std::string&)> one_of(std::vector<std::string> allowed) {
+  return [=](const std::string& s) -> std::string {
+    if (std::find(allowed.begin(), allowed.end(), s) != allowed.end()) return "";
+    std::string want = "one of:";
+    for (size_t i = 0; i < allowed.size(); ++i) want += (i ? ", " : " ") + allowed[i];
+    return want;
+  };
+}
+std::function<std::string(const std::string&)> any_text() {
+  return [](const std::string&) { return std::string(); };
+}
+std::function<std::string(const std::string&)> non_empty_text() {
+  return [](const std::string& s) { return s.empty() ? std::string("a non-empty text") : ""; };
+}
+
+std::vector<KeySpec> build_schema() {
+  std::vector<KeySpec> s = {
+      {"scenario.name", "default", "short name of the scenario", non_empty_text()},
+      {"scenario.description", "", "one line describing the case", any_text()},
+
+      {"wave.type", "regular", "sea model: regular (Airy) or none (calm water)",
+       one_of({"regular", "none"})},
+      {"wave.height_m", "1.0", "regular wave height, crest to trough [m]", non_negative()},
+      {"wave.period_s", "6.0", "regular wave period [s] (ignored when wave.length_m is set)",
+       positive()},
+      {"wave.length_m", "", "regular wave length [m]; empty: from the period", optional_positive()},
+      {"wave.relative_heading_deg", "90",
+       "wave direction relative to the initial heading: 0 following, 90 beam (toward starboard), "
+       "180 head [deg]",
+       number_in(-360, 360, false, false)},
+      {"wave.phase_deg", "0", "phase of the regular wave at t = 0 at the origin [deg]",
+       any_number()},
+      {"wave.depth_m", "", "water depth [m]; empty: infinite (deep water)", optional_positive()},
+      {"wave.ramp_s", "0", "start-up ramp of the wave amplitude [s]", non_negative()},
+      {"wave.current_speed_mps", "0", "uniform current speed [m/s]", non_negative()},
+      {"wave.current_direction_deg", "0",
+       "direction the current flows toward, from north, clockwise [deg]", any_number()},
+
+      {"ship.hull", "../hulls/fishing_vessel.hull",
+       "hull file (relative to the scenario file) or a built-in: box:L=..,B=..,D=.., "
+       "wigley:L=..,B=..,T=..,D=..",
+       non_empty_text(), true},
+      {"ship.stations", "41", "sections of the hull mesh", integer_in(3, 401)},
+      {"ship.points_per_side", "16", "contour points per half section", integer_in(3, 200)},
+      {"ship.draft_m", "", "draft at G's station [m]; empty: the hull file's design draft",
+       optional_positive()},
+      {"ship.kg_m", "", "height of G above the keel [m]; empty: the hull file's value",
+       optional_positive()},
+      {"ship.lcg_m", "", "G forward of the aft perpendicular [m]; empty: above the centre of "
+       "buoyancy (level trim)", optional_number()},
+      {"ship.kxx_over_b", "", "roll radius of gyration / beam; empty: the hull file's value",
+       optional_positive()},
+      {"ship.kyy_over_l", "", "pitch radius of gyration / Lpp; empty: the hull file's value",
+       optional_positive()},
+      {"ship.kzz_over_l", "", "yaw radius of gyration / Lpp; empty: the hull file's value",
+       optional_positive()},
+      {"ship.roll_damping_ratio", "0.05", "linear roll damping, fraction of critical [-]",
+       number_in(0, 2, false, false)},
+      {"ship.roll_damping_quadratic", "0.0",
+       "quadratic roll damping B2 / (I44 + A44) [1/rad]", non_negative()},
+      {"ship.heave_damping_ratio", "0.2", "linear heave damping, fraction of critical [-]",
+       number_in(0, 2, false, false)},
+      {"ship.pitch_damping_ratio", "0.2", "linear pitch damping, fraction of critical [-]",
+       number_in(0, 2, false, false)},
+      {"ship.crossflow_drag_coefficient", "0.8",
+       "sectional cross-flow drag coefficient C_D on the local draft [-]", non_negative()},
+      {"ship.resistance_coefficient", "0.006",
+       "total resistance coefficient C_T on the wetted surface [-]", non_negative()},
+
+      {"rudder.area_m2", "", "rudder area [m^2]; empty: the hull file's value", optional_positive()},
+      {"rudder.span_m", "", "rudder span [m]; empty: the hull file's value", optional_positive()},
+      {"rudder.time_constant_s", "1.0", "steering-gear time constant T (paper eq. 15) [s]",
+       positive()},
+      {"rudder.max_angle_deg", "35", "steering-gear angle limit [deg]", number_in(0, 90, true, false)},
+      {"rudder.max_rate_degps", "5", "steering-gear rate limit [deg/s]", positive()},
+
+      {"autopilot.law", "pd",
+       "control law: pd (paper eq. 15) or fixed (a constant angle, autopilot.rudder_deg)",
+       one_of({"pd", "fixed"})},
+      {"autopilot.rudder_deg", "0", "the fixed law's rudder angle, positive to starboard [deg]",
+       number_in(-90, 90, false, false)},
+      {"autopilot.kp", "1.0", "heading gain: delta_c = -kp (psi - psi_ref) - kd r [-]",
+       any_number()},
+      {"autopilot.kd", "1.0", "yaw-rate gain [s]", any_number()},
+      {"autopilot.heading_deg", "", "heading to hold [deg]; empty: the initial heading",
+       optional_number()},
+
+      {"initial.speed_mps", "3.0", "initial and service speed through the water [m/s]",
+       non_negative()},
+      {"initial.heading_deg", "0", "initial heading psi [deg]", any_number()},
+      {"initial.roll_deg", "0", "initial roll, starboard down positive [deg]",
+       number_in(-180, 180, false, false)},
+      {"initial.pitch_deg", "0", "initial pitch offset from equilibrium, bow up positive [deg]",
+       number_in(-45, 45, false, false)},
+      {"initial.heave_m", "0", "initial heave offset from equilibrium, down positive [m]",
+       any_number()},
+      {"initial.roll_rate_degps", "0", "initial roll rate [deg/s]", any_number()},
+
+      {"integrator.method", "rk4", "integration method (see docs/USER_GUIDE.md)", non_empty_text()},
+      {"integrator.h", "0.05", "step size (fixed step), or initial step (adaptive) [s]", positive()},
+      {"integrator.t_end", "60", "end of the simulation [s]", positive()},
+      {"integrator.rtol", "1e-6", "relative tolerance (adaptive mode) [-]", positive()},
+      {"integrator.atol", "1e-8", "absolute tolerance (adaptive mode) [-]", positive()},
+      {"integrator.mode", "fixed", "fixed step (as in the paper) or adaptive",
+       one_of({"fixed", "adaptive"})},
+      {"integrator.output_dt", "0.1",
+       "control and output interval: STATE, RUDDER_CMD and SOLVER_STATS at each multiple [s]",
+       positive()},
+
+      {"run.capsize_roll_deg", "70", "capsize is declared when |roll| exceeds this [deg]",
+       number_in(0, 180, true, false)},
+      {"run.seed", "0", "seed of the irregular sea", integer_in(0, 9007199254740991LL)},
+      {"run.rpc_retry_s", "0.2", "wait before a request is sent again [s]",
+       number_in(0.001, 60, false, false)},
+      {"run.node_timeout_s", "3.0", "a node silent this long is an error [s]",
+       number_in(0.01, 600, false, false)},
+      {"run.startup_timeout_s", "20", "how long to wait for the other nodes at start [s]",
+       number_in(0.1, 600, false, false)},
+  };
+  std::sort(s.begin(), s.end(), [](const KeySpec& a, const KeySpec& b) { return a.key < b.key; });
+  return s;
+}
+
+const KeySpec* find_spec(const std::string& key) {
+  const auto& s = Config::schema();
+  auto it = std::lower_bound(s.begin(), s.end(), key,
+                             [](const KeySpec& k, const std::string& v) { return k.key < v; });
+  return (it != s.end() && it->key == key) ? &*it : nullptr;
+}
+
+std::string allowed_keys_in(const std::string& section) {
+  std::string out;
+  for (const auto& k : Config::schema()) {
+    if (k.key.rfind(section + ".", 0) == 0) {
+      out += (out.empty() ? "" : ", ") + k.key.substr(section.size() + 1);
+    }
+  }
+  if (out.empty()) {
+    std::set<std::string> sections;
+    for (const auto& k : Config::schema()) sections.insert(k.key.substr(0, k.key.find('.')));
+    for (const auto& s : sections) out += (out.empty() ? "sections: " : ", ") + s;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& Config::schema() {
+  static const std::vector<KeySpec> s = build_schema();
+  return s;
+}
+
+void Config::apply(const std::string& key, const std::string& text, const std::string& origin,
+                   const std::filesystem::path& base_dir) {
+  const KeySpec* spec = find_spec(key);
+  if (!spec) {
+    const std::string section = key.substr(0, key.find('.'));
+    throw ConfigError(origin + ": unknown key '" + key + "' (allowed in [" + section +
+                      "]: " + allowed_keys_in(section) + ")");
+  }
+  const std::string problem = spec->check(text);
+  if (!problem.empty()) {
+    throw ConfigError(origin + ": " + key + " = '" + text + "': expected " + problem);
+  }
+  values_[key] = Value{text, origin, base_dir, false};
+}
+
+// The INI syntax is checked line by line first (so errors carry a line number); the accepted lines
+// then go through Boost.Program_options' config-file parser against the schema.
+void Config::parse_ini(const std::string& text, const std::string& origin_name,
+                       const std::filesystem::path& base_dir) {
+  std::istringstream in(text);
+  std::string line, section;
+  int lineno = 0;
+  std::map<std::string, int> line_of;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    const std::string where = origin_name + ":" + std::to_string(lineno);
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t.front() == '[') {
+      if (t.back() != ']' || t.size() < 3) {
+        throw ConfigError(where + ": malformed section header '" + t + "' (expected [name])");
+      }
+      section = trim(t.substr(1, t.size() - 2));
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq == std::string::npos || trim(t.substr(0, eq)).empty()) {
+      throw ConfigError(where + ": malformed line '" + t +
+                        "' (expected '[section]', 'key = value' or a # comment)");
+    }
+    if (section.empty()) {
+      throw ConfigError(where + ": key '" + trim(t.substr(0, eq)) +
+                        "' outside any [section]");
+    }
+    const std::string key = section + "." + trim(t.substr(0, eq));
+    if (line_of.count(key)) {
+      throw ConfigError(where + ": key '" + key + "' given twice (first on line " +
+                        std::to_string(line_of[key]) + ")");
+    }
+    if (!find_spec(key)) {
+      throw ConfigError(where + ": unknown key '" + key + "' (allowed in [" + section +
+                        "]: " + allowed_keys_in(section) + ")");
+    }
+    line_of[key] = lineno;
+  }
+
+  po::options_description desc;
+  for (const auto& k : schema()) desc.add_options()(k.key.c_str(), po::value<std::string>());
+  std::istringstream again(text);
+  po::variables_map vm;
+  try {
+    po::store(po::parse_config_file(again, desc, false), vm);
+  } catch (const po::error& e) {
+    throw ConfigError(origin_name + ": " + e.what());
+  }
+  for (const auto& [key, v] : vm) {
+    // Strip an inline "# comment" after the value; quotes are not special.
+    std::string val = v.as<std::string>();
+    const auto hash = val.find(" #");
+    if (hash != std::string::npos) val = val.substr(0, hash);
+    apply(key, trim(val), origin_name + ":" + std::to_string(line_of[key]), base_dir);
+  }
+}
+
+Config Config::load(const std::string& file, const std::vector<std::string>& overrides) {
+  Config c;
+  for (const auto& k : schema()) c.values_[k.key] = Value{k.default_value, "default", {}, true};
+  c.file_ = file;
+  if (!file.empty()) {
+    std::ifstream f(file);
+    if (!f) throw ConfigError(file + ": cannot open the scenario file");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    c.parse_ini(ss.str(), file, std::filesystem::absolute(file).parent_path());
+  }
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string key = trim(o.substr(0, eq));
+    if (eq == std::string::npos || key.find('.') == std::string::npos) {
+      throw ConfigError("--set " + o + ": expected section.key=value");
+    }
+    c.apply(key, trim(o.substr(eq + 1)), "--set " + o, std::filesystem::current_path());
+  }
+  return c;
+}
+
+Config Config::from_ini_text(const std::string& text, const std::string& origin) {
+  Config c;
+  for (const auto& k : schema()) c.values_[k.key] = Value{k.default_value, "default", {}, true};
+  c.file_ = origin;
+  c.parse_ini(text, origin, std::filesystem::current_path());
+  return c;
+}
+
+const Config::Value& Config::value(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw std::logic_error("config key not in the schema: " + key);
+  return it->second;
+}
+
+std::string Config::str(const std::string& key) const { return value(key).text; }
+
+double Config::number(const std::string& key) const {
+  double v = 0;
+  if (!parse_double(value(key).text, v)) fail(key, "expected a number");
+  return v;
+}
+
+std::optional<double> Config::optional_number(const std::string& key) const {
+  if (value(key).text.empty()) return std::nullopt;
+  return number(key);
+}
+
+std::int64_t Config::integer(const std::string& key) const {
+  return std::strtoll(value(key).text.c_str(), nullptr, 10);
+}
+
+bool Config::is_set(const std::string& key) const { return !value(key).is_default; }
+
+std::filesystem::path Config::path(const std::string& key) const {
+  const Value& v = value(key);
+  std::filesystem::path p(v.text);
+  if (p.is_absolute() || v.text.find(':') != std::string::npos) return p;  // absolute or built-in
+  if (v.is_default) {
+    // Defaults are relative to a scenario in scenarios/: resolve against the scenario file, if any.
+    const auto base = file_.empty() ? std::filesystem::current_path()
+                                    : std::filesystem::absolute(file_).parent_path();
+    return (base / p).lexically_normal();
+  }
+  return (v.base_dir / p).lexically_normal();
+}
+
+std::string Config::origin(const std::string& key) const { return value(key).origin; }
+
+void Config::fail(const std::string& key, const std::string& problem) const {
+  throw ConfigError(origin(key) + ": " + key + " = '" + str(key) + "': " + problem);
+}
+
+std::string Config::to_ini() const {
+  std::ostringstream out;
+  std::string section;
+  for (const auto& [key, v] : values_) {
+    const std::string sec = key.substr(0, key.find('.'));
+    if (sec != section) {
+      out << (section.empty() ? "" : "\n") << "[" << sec << "]\n";
+      section = sec;
+    }
+    const KeySpec* spec = find_spec(key);
+    // Paths are written resolved, so the text reruns the case from any directory.
+    const bool file_path = spec && spec->is_path && v.text.find(':') == std::string::npos;
+    out << key.substr(sec.size() + 1) << " = " << (file_path ? path(key).string() : v.text) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace shipsim

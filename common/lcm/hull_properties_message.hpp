@@ -1,0 +1,70 @@
+// HullProperties <-> SHIPSIM_HULL_PROPERTIES.
+#pragma once
+
+#include <cmath>
+
+#include <shipsim/hull_properties_t.hpp>
+
+#include "shipsim/hull_properties.hpp"
+
+namespace shipsim {
+
+inline hull_properties_t to_message(const HullProperties& p, std::int64_t seq) {
+  hull_properties_t m{};
+  m.utime = 0;
+  m.seq = seq;
+  m.hull_name = p.hull_name;
+  m.lpp_m = p.lpp;
+  m.beam_m = p.beam;
+  m.depth_m = p.depth;
+  m.draft_m = p.draft;
+  m.displacement_m3 = p.displacement;
+  m.mass_kg = p.mass;
+  m.gm_m = p.gm;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.inertia_kgm2[i][j] = p.inertia(i, j);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m.added_mass[i][j] = p.added_mass(i, j);
+  m.equilibrium_z_m = p.equilibrium_z;
+  m.equilibrium_theta_rad = p.equilibrium_theta;
+  m.service_speed_mps = p.service_speed;
+  m.rudder_time_constant_s = p.rudder_time_constant;
+  m.rudder_max_angle_rad = p.rudder_max_angle;
+  m.rudder_max_rate_radps = p.rudder_max_rate;
+  m.num_sections = p.num_sections;
+  m.num_panels = p.num_panels;
+  return m;
+}
+
+// False for a message that cannot describe a ship (non-finite or non-positive mass properties).
+inline bool from_message(const hull_properties_t& m, HullProperties& p) {
+  HullProperties q;
+  q.hull_name = m.hull_name;
+  q.lpp = m.lpp_m;
+  q.beam = m.beam_m;
+  q.depth = m.depth_m;
+  q.draft = m.draft_m;
+  q.displacement = m.displacement_m3;
+  q.mass = m.mass_kg;
+  q.gm = m.gm_m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) q.inertia(i, j) = m.inertia_kgm2[i][j];
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) q.added_mass(i, j) = m.added_mass[i][j];
+  q.equilibrium_z = m.equilibrium_z_m;
+  q.equilibrium_theta = m.equilibrium_theta_rad;
+  q.service_speed = m.service_speed_mps;
+  q.rudder_time_constant = m.rudder_time_constant_s;
+  q.rudder_max_angle = m.rudder_max_angle_rad;
+  q.rudder_max_rate = m.rudder_max_rate_radps;
+  q.num_sections = m.num_sections;
+  q.num_panels = m.num_panels;
+  const bool ok = q.mass > 0 && q.inertia.allFinite() && q.added_mass.allFinite() &&
+                  std::isfinite(q.equilibrium_z) && std::isfinite(q.equilibrium_theta) &&
+                  q.rudder_time_constant > 0 && q.rudder_max_rate > 0 &&
+                  std::isfinite(q.service_speed) && q.inertia.diagonal().minCoeff() > 0;
+  if (ok) p = q;
+  return ok;
+}
+
+}  // namespace shipsim

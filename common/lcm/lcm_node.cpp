@@ -1,0 +1,83 @@
+#include "lcm_node.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <thread>
+
+namespace shipsim {
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+bool stop_requested() { return g_stop.load(); }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+LcmNode::LcmNode(const std::string& url, std::string node_name)
+    : lcm_(url), name_(std::move(node_name)), url_(url.empty() ? "(LCM default)" : url) {
+  if (!lcm_.good()) {
+    throw std::runtime_error(
+        "cannot start LCM on " + url_ +
+        " (is there a multicast route? ip link set lo up; ip route add 224.0.0.0/4 dev lo)");
+  }
+}
+
+LcmNode::~LcmNode() {
+  for (auto& s : subs_) lcm_.unsubscribe(s->sub);
+}
+
+void LcmNode::trampoline(const lcm::ReceiveBuffer* rb, const std::string&, Sub* s) {
+  // Never let an exception cross LCM's C dispatch: keep the first one and rethrow after handle().
+  if (s->node->pending_) return;
+  try {
+    s->decode_and_call(rb);
+  } catch (...) {
+    s->node->pending_ = std::current_exception();
+  }
+}
+
+void LcmNode::handle_once(int timeout_ms) {
+  const int rc = lcm_.handleTimeout(timeout_ms);
+  // A signal interrupts the wait (EINTR); that is a stop, or a spurious wake-up, not a failure.
+  if (rc < 0 && !stop_requested() && errno != EINTR) {
+    throw std::runtime_error("LCM handle failed on " + url_);
+  }
+  if (pending_) {
+    auto e = pending_;
+    pending_ = nullptr;
+    std::rethrow_exception(e);
+  }
+}
+
+bool LcmNode::wait_until(const std::function<bool()>& done, double timeout_s) {
+  const auto t0 = Clock::now();
+  while (!done()) {
+    if (stop_requested()) return false;
+    const double left = timeout_s - seconds_since(t0);
+    if (left <= 0) return false;
+    handle_once(std::max(1, std::min(50, static_cast<int>(left * 1000.0) + 1)));
+  }
+  return true;
+}
+
+void LcmNode::spin_for(double seconds) {
+  const auto t0 = Clock::now();
+  while (!stop_requested()) {
+    const double left = seconds - seconds_since(t0);
+    if (left <= 0) return;
+    handle_once(std::max(1, std::min(50, static_cast<int>(left * 1000.0) + 1)));
+  }
+}
+
+}  // namespace shipsim

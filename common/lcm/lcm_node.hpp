@@ -1,0 +1,129 @@
+// The LCM side of a shipsim process: typed subscriptions with std::function handlers (LCM 1.3.1 has
+// none), decoding by fingerprint with garbage counted instead of crashing, exceptions stashed inside
+// callbacks and rethrown after lcm_handle returns (never across the C code), waiting with deadlines,
+// and publishing through one reused buffer.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+namespace shipsim {
+
+namespace channel {
+inline const std::string kWaveField = "SHIPSIM_WAVE_FIELD";
+inline const std::string kHullProperties = "SHIPSIM_HULL_PROPERTIES";
+inline const std::string kForceRequest = "SHIPSIM_FORCE_REQUEST";
+inline const std::string kForceReply = "SHIPSIM_FORCE_REPLY";
+inline const std::string kState = "SHIPSIM_STATE";
+inline const std::string kRudderCmd = "SHIPSIM_RUDDER_CMD";
+inline const std::string kSolverStats = "SHIPSIM_SOLVER_STATS";
+inline const std::string kEvent = "SHIPSIM_EVENT";
+inline const std::string kRunInfo = "SHIPSIM_RUN_INFO";
+}  // namespace channel
+
+// Set by SIGINT/SIGTERM once install_stop_handlers() ran; every wait loop checks it.
+bool stop_requested();
+void install_stop_handlers();
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0);
+
+class LcmNode {
+ public:
+  // Throws std::runtime_error with a routing hint when LCM cannot start.
+  LcmNode(const std::string& url, std::string node_name);
+  ~LcmNode();
+  LcmNode(const LcmNode&) = delete;
+  LcmNode& operator=(const LcmNode&) = delete;
+
+  template <class Msg>
+  void subscribe(const std::string& ch, std::function<void(const Msg&)> handler,
+                 int queue_capacity = 1000) {
+    auto sub = std::make_unique<Sub>();
+    sub->node = this;
+    sub->decode_and_call = [this, handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+      thread_local Msg msg{};
+      if (rb->data_size > kMaxMessageBytes ||
+          msg.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
+        ++garbage_;
+        return;
+      }
+      handler(msg);
+    };
+    sub->sub = lcm_.subscribeFunction(ch, &LcmNode::trampoline, sub.get());
+    sub->sub->setQueueCapacity(queue_capacity);
+    subs_.push_back(std::move(sub));
+  }
+
+  // Raw bytes, no decoding (benchmarks, garbage tests).
+  void subscribe_raw(const std::string& ch,
+                     std::function<void(const std::uint8_t*, std::size_t)> handler,
+                     int queue_capacity = 1000) {
+    auto sub = std::make_unique<Sub>();
+    sub->node = this;
+    sub->decode_and_call = [handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+      handler(static_cast<const std::uint8_t*>(rb->data), rb->data_size);
+    };
+    sub->sub = lcm_.subscribeFunction(ch, &LcmNode::trampoline, sub.get());
+    sub->sub->setQueueCapacity(queue_capacity);
+    subs_.push_back(std::move(sub));
+  }
+
+  template <class Msg>
+  void publish(const std::string& ch, const Msg& msg) {
+    const int n = msg.getEncodedSize();
+    if (buffer_.size() < static_cast<size_t>(n)) buffer_.resize(static_cast<size_t>(n));
+    if (msg.encode(buffer_.data(), 0, n) != n) throw std::logic_error("LCM encode failed on " + ch);
+    if (lcm_.publish(ch, buffer_.data(), static_cast<unsigned>(n)) != 0) {
+      throw std::runtime_error("LCM publish failed on " + ch);
+    }
+  }
+
+  void publish_raw(const std::string& ch, const std::vector<std::uint8_t>& bytes) {
+    if (lcm_.publish(ch, bytes.data(), static_cast<unsigned>(bytes.size())) != 0) {
+      throw std::runtime_error("LCM publish failed on " + ch);
+    }
+  }
+
+  // Handles messages until `done()` is true (returns true), the deadline passes or a stop is
+  // requested (returns false). Rethrows an exception raised inside a handler.
+  bool wait_until(const std::function<bool()>& done, double timeout_s);
+  // Handles whatever arrives for `seconds`.
+  void spin_for(double seconds);
+
+  // Messages that failed to decode (wrong fingerprint, truncated) or were rejected by a handler.
+  std::int64_t garbage() const { return garbage_; }
+  void count_garbage() { ++garbage_; }
+  const std::string& name() const { return name_; }
+  const std::string& url() const { return url_; }
+
+  static constexpr unsigned kMaxMessageBytes = 1u << 20;
+
+ private:
+  struct Sub {
+    LcmNode* node = nullptr;
+    lcm::Subscription* sub = nullptr;
+    std::function<void(const lcm::ReceiveBuffer*)> decode_and_call;
+  };
+  static void trampoline(const lcm::ReceiveBuffer* rb, const std::string& ch, Sub* s);
+  void handle_once(int timeout_ms);
+
+  lcm::LCM lcm_;
+  std::string name_;
+  std::string url_;
+  std::vector<std::unique_ptr<Sub>> subs_;
+  std::vector<std::uint8_t> buffer_;
+  std::exception_ptr pending_;
+  std::int64_t garbage_ = 0;
+};
+
+}  // namespace shipsim

@@ -1,0 +1,36 @@
+// The command line every shipsim process shares: --help, --config FILE, --set section.key=value,
+// --lcm-url URL, --check (validate and exit), --list-keys. Errors are one line and exit status 2.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "shipsim/config.hpp"
+
+namespace shipsim {
+
+struct CommandLine {
+  std::string config_file;
+  std::vector<std::string> overrides;
+  std::string lcm_url;
+  bool check_only = false;
+  boost::program_options::variables_map vm;  // for the program's own options
+  Config config;
+};
+
+// Parses argv. `extra` adds the program's own options. On --help/--list-keys prints and exits 0;
+// on any error prints "<program>: <message>" and exits 2. With `needs_config` false the scenario is
+// not loaded (tools that read logs).
+CommandLine parse_command_line(int argc, char** argv, const std::string& program,
+                               const std::string& purpose,
+                               const boost::program_options::options_description& extra = {},
+                               bool needs_config = true);
+
+// Runs `body`, turning a ConfigError into one line and exit 2, any other exception into one line and
+// exit 1.
+int guarded_main(const std::string& program, const std::function<int()>& body);
+
+}  // namespace shipsim

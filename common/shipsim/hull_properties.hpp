@@ -1,0 +1,38 @@
+// What the integrator needs to know about the ship (carried by SHIPSIM_HULL_PROPERTIES).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "shipsim/ship_state.hpp"
+
+namespace shipsim {
+
+struct HullProperties {
+  std::string hull_name;
+  double lpp = 0, beam = 0, depth = 0, draft = 0;
+  double displacement = 0;  // [m^3]
+  double mass = 0;          // [kg]
+  double gm = 0;            // [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about G, body axes [kg m^2]
+  Matrix6 added_mass = Matrix6::Zero();               // about G, body axes
+  double equilibrium_z = 0;      // calm-water heave of G [m]
+  double equilibrium_theta = 0;  // calm-water trim [rad]
+  double service_speed = 0;      // [m/s]
+  double rudder_time_constant = 1.0;  // [s]
+  double rudder_max_angle = 0.61;     // [rad]
+  double rudder_max_rate = 0.087;     // [rad/s]
+  int num_sections = 0;
+  int num_panels = 0;
+
+  // Rigid-body mass matrix about G (body axes, origin at G so no static-moment coupling).
+  Matrix6 rigid_body_mass() const {
+    Matrix6 m = Matrix6::Zero();
+    m.topLeftCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+    m.bottomRightCorner<3, 3>() = inertia;
+    return m;
+  }
+};
+
+}  // namespace shipsim

@@ -1,0 +1,155 @@
+// shipsim-hull: loads the ship, waits for the sea (SHIPSIM_WAVE_FIELD), publishes
+// SHIPSIM_HULL_PROPERTIES (every 0.1 s until the first request, then every second) and answers
+// batched SHIPSIM_FORCE_REQUESTs. Requests are idempotent: a repeated request id gets the cached
+// reply; an older one is ignored. Malformed requests are answered with status 1 and counted.
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include <shipsim/event_t.hpp>
+#include <shipsim/force_reply_t.hpp>
+#include <shipsim/force_request_t.hpp>
+#include <shipsim/wave_field_t.hpp>
+
+#include "hull_properties_message.hpp"
+#include "lcm_node.hpp"
+#include "shipsim/cli.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/wave_message.hpp"
+
+namespace {
+
+using namespace shipsim;
+
+constexpr int kMaxBatch = 64;
+
+std::string validate(const force_request_t& r) {
+  if (r.num_states < 1 || r.num_states > kMaxBatch) {
+    return "num_states " + std::to_string(r.num_states) + " outside 1.." +
+           std::to_string(kMaxBatch);
+  }
+  if (r.t_s.size() != static_cast<size_t>(r.num_states) ||
+      r.state.size() != static_cast<size_t>(r.num_states)) {
+    return "array sizes do not match num_states";
+  }
+  for (int i = 0; i < r.num_states; ++i) {
+    if (!std::isfinite(r.t_s[static_cast<size_t>(i)])) return "non-finite time";
+    if (r.state[static_cast<size_t>(i)].size() != kStateSize) return "a state is not 13 numbers";
+    for (double v : r.state[static_cast<size_t>(i)]) {
+      if (!std::isfinite(v)) return "non-finite state";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string prog = "shipsim-hull";
+  auto cl = parse_command_line(argc, argv, prog,
+                               "Owns the ship: hull properties and batched force evaluation.");
+  return guarded_main(prog, [&] {
+    hull::HullModel model(cl.config);
+    if (cl.check_only) return 0;
+    install_stop_handlers();
+    const double startup = cl.config.number("run.startup_timeout_s");
+    LcmNode node(cl.lcm_url, "hull_forces");
+
+    std::int64_t field_id = -1;
+    bool have_field = false;
+    node.subscribe<wave_field_t>(channel::kWaveField, [&](const wave_field_t& m) {
+      if (m.field_id == field_id) return;
+      wave::WaveField f;
+      if (!wave::from_message(m, f)) {
+        node.count_garbage();
+        return;
+      }
+      model.set_wave_field(f);
+      field_id = m.field_id;
+      have_field = true;
+    });
+
+    struct Cached {
+      std::int64_t request_id = -1;
+      force_reply_t reply;
+    };
+    std::map<std::int32_t, Cached> cache;
+    bool served = false, done = false;
+    std::int64_t rejected = 0;
+    StateVector y;
+    hull::Breakdown breakdown;
+    node.subscribe<force_request_t>(channel::kForceRequest, [&](const force_request_t& r) {
+      Cached& c = cache[r.client_id];
+      if (r.request_id == c.request_id) {  // a retry: same answer
+        node.publish(channel::kForceReply, c.reply);
+        return;
+      }
+      if (r.request_id < c.request_id) return;  // stale
+      served = true;
+      force_reply_t& rep = c.reply;
+      rep = force_reply_t{};
+      rep.utime = r.utime;
+      rep.seq = r.seq;
+      rep.request_id = r.request_id;
+      rep.client_id = r.client_id;
+      rep.error = validate(r);
+      if (!rep.error.empty()) {
+        rep.status = 1;
+        ++rejected;
+        node.count_garbage();
+      } else {
+        const bool want = r.want_breakdown != 0;
+        rep.num_states = r.num_states;
+        rep.force.assign(static_cast<size_t>(r.num_states), std::vector<double>(6));
+        if (want) {
+          rep.num_terms = hull::kNumTerms;
+          rep.term_names.assign(hull::term_names().begin(), hull::term_names().end());
+          rep.terms.assign(static_cast<size_t>(r.num_states),
+                           std::vector<std::vector<double>>(hull::kNumTerms,
+                                                            std::vector<double>(6)));
+        }
+        for (int i = 0; i < r.num_states; ++i) {
+          const auto si = static_cast<size_t>(i);
+          for (int j = 0; j < kStateSize; ++j) y(j) = r.state[si][static_cast<size_t>(j)];
+          const Vector6 f = model.force(r.t_s[si], y, want ? &breakdown : nullptr);
+          for (int j = 0; j < 6; ++j) rep.force[si][static_cast<size_t>(j)] = f(j);
+          if (want) {
+            for (int k = 0; k < hull::kNumTerms; ++k)
+              for (int j = 0; j < 6; ++j)
+                rep.terms[si][static_cast<size_t>(k)][static_cast<size_t>(j)] = breakdown[k](j);
+          }
+          if (!f.allFinite()) {
+            rep.status = 2;
+            rep.error = "non-finite force at t = " + std::to_string(r.t_s[si]);
+          }
+        }
+      }
+      c.request_id = r.request_id;
+      node.publish(channel::kForceReply, rep);
+    });
+    node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.final != 0; });
+
+    if (!node.wait_until([&] { return have_field; }, startup)) {
+      if (stop_requested()) return 0;
+      throw std::runtime_error("no " + channel::kWaveField + " from wave_model (shipsim-wave) within " +
+                               std::to_string(startup) + " s");
+    }
+    const auto props_msg = to_message(model.properties(), 0);
+    std::int64_t seq = 0;
+    auto last = Clock::now() - std::chrono::hours(1);
+    while (!stop_requested() && !done) {
+      if (seconds_since(last) >= (served ? 1.0 : 0.1)) {
+        auto m = props_msg;
+        m.seq = seq++;
+        node.publish(channel::kHullProperties, m);
+        last = Clock::now();
+      }
+      node.spin_for(0.05);
+    }
+    if (node.garbage() > 0) {
+      std::cerr << prog << ": warning: rejected " << node.garbage() << " malformed messages ("
+                << rejected << " force requests)\n";
+    }
+    return 0;
+  });
+}

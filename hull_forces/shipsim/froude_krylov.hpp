@@ -1,0 +1,52 @@
+// Hydrostatic and Froude-Krylov force on the instantaneous wetted hull (paper eqs. 8-14): the
+// incident-wave pressure (with the Smith effect, shipsim/wave_field.hpp) integrated over the part of
+// every mesh triangle below the local wave surface. Each triangle is clipped where the depth below
+// the surface, linear along its edges, crosses zero; the pressure is linear over each piece and is
+// integrated exactly, so the hydrostatic part is exact for the faceted hull and the force is
+// continuous through deck-edge immersion and bilge emergence, at any heel.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "shipsim/hull_mesh.hpp"
+#include "shipsim/wave_field.hpp"
+
+namespace shipsim::hull {
+
+struct Pose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the mesh origin (G), earth NED [m]
+  double phi = 0, theta = 0, psi = 0;                  // Euler ZYX [rad]
+};
+
+struct PressureForce {
+  Eigen::Vector3d static_force = Eigen::Vector3d::Zero();   // rho g z_down part, body axes [N]
+  Eigen::Vector3d static_moment = Eigen::Vector3d::Zero();  // about the mesh origin [N m]
+  Eigen::Vector3d wave_force = Eigen::Vector3d::Zero();     // incident-wave (Froude-Krylov) part
+  Eigen::Vector3d wave_moment = Eigen::Vector3d::Zero();
+  double wetted_area = 0;  // [m^2]
+};
+
+// Volume properties of the hull below the calm waterplane z = 0 (exact for the faceted hull).
+struct CalmVolume {
+  double volume = 0;                                  // [m^3]
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // centre of buoyancy, earth NED [m]
+};
+
+class PressureIntegrator {
+ public:
+  explicit PressureIntegrator(const HullMesh& mesh);
+  // Integrates at time t for the given pose in the sea `field`. No allocation.
+  void integrate(const wave::WaveField& field, double t, const Pose& pose, PressureForce& out);
+  CalmVolume calm_volume(const Pose& pose) const;
+  const HullMesh& mesh() const { return mesh_; }
+
+ private:
+  HullMesh mesh_;
+  std::vector<double> depth_;      // depth below the local surface at each vertex [m]
+  std::vector<double> p_static_;   // rho g z_down [Pa]
+  std::vector<double> p_total_;    // static + incident dynamic [Pa]
+};
+
+}  // namespace shipsim::hull

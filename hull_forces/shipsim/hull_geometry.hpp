@@ -1,0 +1,57 @@
+// Hull geometry as closed sections from keel to deck, and the loading defaults a hull file carries.
+// Hull coordinates: x forward of the aft perpendicular (AP), y to starboard, z up from the baseline.
+// Sections are symmetric: each lists half-breadths from the keel (or flat bottom) up to the deck edge;
+// the deck closes the section at the deck-edge height.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shipsim::hull {
+
+struct Offset {
+  double y = 0;  // half-breadth [m]
+  double z = 0;  // height above the baseline [m]
+};
+
+struct Section {
+  double x = 0;                // station, forward of AP [m]
+  std::vector<Offset> points;  // keel (y = 0 or flat-bottom start) to deck edge, z non-decreasing
+};
+
+struct RudderGeometry {
+  double area = 0;  // [m^2]
+  double span = 0;  // [m]
+  double x = 0;     // centre of pressure forward of AP (negative: aft of AP) [m]
+  double z = 0;     // centre of pressure above the baseline [m]
+};
+
+struct HullGeometry {
+  std::string name;
+  std::string source;   // file path or built-in spec
+  double lpp = 0, beam = 0, depth = 0;
+  double design_draft = 0;  // loading defaults; the scenario may override each
+  double kg = 0;
+  double kxx_over_b = 0.40, kyy_over_l = 0.25, kzz_over_l = 0.25;
+  RudderGeometry rudder;
+  double bilge_keel_breadth = 0, bilge_keel_length = 0;  // [m] (roll-damping estimates)
+  std::vector<Section> sections;  // sorted by x
+};
+
+// Loads a hull: a built-in spec ("box:L=40,B=8,D=4", "wigley:L=3,B=0.3,T=0.1875,D=0.25",
+// "modified-wigley:L=2,B=0.3,T=0.125,D=0.2") or a hull file (docs: hulls/README.md), resolved
+// against `base_dir`. Built-ins are sampled at `stations` stations with `points_per_side` points.
+// Throws ConfigError naming the file and line (or the spec) and what is allowed.
+HullGeometry load_hull(const std::string& spec, const std::filesystem::path& base_dir,
+                       int stations, int points_per_side);
+
+// Parses hull-file text; `origin` names it in messages.
+HullGeometry parse_hull_file(const std::string& text, const std::string& origin);
+
+// Resamples every section to `points_per_side` points by arc length (kept as is when all sections
+// already share one point count) and interpolates to `stations` evenly spaced stations between the
+// first and last (kept when the count already matches).
+void resample(HullGeometry& g, int stations, int points_per_side);
+
+}  // namespace shipsim::hull

@@ -1,0 +1,62 @@
+#include "shipsim/explicit_rk.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace shipsim::ode {
+
+ExplicitRungeKutta::ExplicitRungeKutta(const ButcherTableau& tableau) : tab_(tableau) {
+  if (!tab_.explicit_method()) throw std::invalid_argument(tab_.method + " is not explicit");
+}
+
+void ExplicitRungeKutta::do_initialize(int n) {
+  K_.setZero(n, tab_.stages);
+  Y_.setZero(n);
+  Y_stiff_.setZero(n);
+  k0_ = K0::kNone;
+}
+
+bool ExplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) {
+  const int s = tab_.stages;
+  if (k0_ == K0::kInLastStage) {
+    K_.col(0) = K_.col(s - 1);  // f(t, y) is the last stage of the accepted previous step
+  } else if (k0_ == K0::kNone) {
+    const double t0 = t;
+    eval(1, &t0, y, K_.col(0));
+  }
+  k0_ = K0::kInFirstStage;
+  for (int i = 1; i < s; ++i) {
+    Y_ = y;
+    for (int j = 0; j < i; ++j) {
+      const double a = tab_.a(i, j);
+      if (a != 0.0) Y_.noalias() += (h * a) * K_.col(j);
+    }
+    if (i == tab_.stiff_stage_i) Y_stiff_ = Y_;
+    const double ti = t + tab_.c[static_cast<size_t>(i)] * h;
+    eval(1, &ti, Y_, K_.col(i));
+    if (i == tab_.stiff_stage_j) {
+      // Both stages at t + h: |lambda| ~ |f(Y_j) - f(Y_i)| / |Y_j - Y_i| (a power-method step).
+      const double den = (Y_ - Y_stiff_).norm();
+      if (den > 0) {
+        const double hl = h * (K_.col(i) - K_.col(tab_.stiff_stage_i)).norm() / den;
+        stats_.last_h_lambda = hl;
+        stats_.max_h_lambda = std::max(stats_.max_h_lambda, hl);
+      }
+    }
+  }
+  y_new = y;
+  for (int i = 0; i < s; ++i) {
+    const double b = tab_.b[static_cast<size_t>(i)];
+    if (b != 0.0) y_new.noalias() += (h * b) * K_.col(i);
+  }
+  if (tab_.embedded_order > 0) {
+    err.setZero();
+    for (int i = 0; i < s; ++i) {
+      const double e = tab_.b[static_cast<size_t>(i)] - tab_.b_hat[static_cast<size_t>(i)];
+      if (e != 0.0) err.noalias() += (h * e) * K_.col(i);
+    }
+  }
+  return true;
+}
+
+}  // namespace shipsim::ode

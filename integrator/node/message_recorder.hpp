@@ -1,0 +1,110 @@
+// Turns the run's library-level records into shipsim messages and hands each encoded message to a
+// sink: LCM publish (shipsim-integrator) or a log-file writer (shipsim-run), so both transports
+// produce the same messages.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <shipsim/event_t.hpp>
+#include <shipsim/run_info_t.hpp>
+#include <shipsim/ship_state_t.hpp>
+#include <shipsim/solver_stats_t.hpp>
+
+#include "lcm_node.hpp"
+#include "shipsim/simulation.hpp"
+
+namespace shipsim {
+
+inline std::int64_t to_utime(double t) { return static_cast<std::int64_t>(std::llround(t * 1e6)); }
+
+inline ship_state_t to_message(const StateSample& s) {
+  ship_state_t m{};
+  m.utime = to_utime(s.t);
+  m.seq = s.seq;
+  m.t_s = s.t;
+  for (int i = 0; i < 6; ++i) {
+    m.eta[i] = s.y(idx::eta + i);
+    m.nu[i] = s.y(idx::nu + i);
+  }
+  m.rudder_rad = s.y(idx::delta);
+  m.rudder_cmd_rad = s.rudder_cmd;
+  return m;
+}
+
+class MessageRecorder final : public Recorder {
+ public:
+  // sink(channel, encoded message)
+  using Sink = std::function<void(const std::string&, const std::vector<std::uint8_t>&)>;
+  MessageRecorder(Sink sink, std::string transport, std::int64_t seed)
+      : sink_(std::move(sink)), transport_(std::move(transport)), seed_(seed) {}
+
+  void run_info(const RunSettings& s, const Config& c) override {
+    run_info_t m{};
+    m.utime = to_utime(s.t0);
+    m.seq = 0;
+    m.scenario = s.scenario;
+    m.scenario_file = c.file();
+    m.method = s.method;
+    m.transport = transport_;
+    m.version = SHIPSIM_VERSION;
+    m.seed = seed_;
+    m.config_ini = c.to_ini();
+    emit(channel::kRunInfo, m);
+  }
+  void state(const StateSample& s) override { emit(channel::kState, to_message(s)); }
+  void stats(const IntervalStats& s) override {
+    const ode::Statistics& st = *s.stats;
+    solver_stats_t m{};
+    m.utime = to_utime(s.t);
+    m.seq = s.seq;
+    m.method = method_;
+    m.h_s = st.last_h;
+    m.steps = st.steps;
+    m.rejected_steps = st.rejected_steps;
+    m.f_evals = st.f_evals;
+    m.force_calls = s.force_calls;
+    m.jacobian_evals = st.jacobian_evals;
+    m.lu_decompositions = st.lu_decompositions;
+    m.newton_iterations = st.newton_iterations;
+    m.mean_convergence_rate = st.mean_convergence_rate();
+    m.error_norm = st.last_error_norm;
+    m.h_lambda = st.last_h_lambda;
+    m.stiff_eigen = s.stiff_eigen;
+    m.stiff_beta = s.stiff_beta;
+    m.wall_step_s = s.wall_step_s;
+    m.wall_total_s = s.wall_total_s;
+    emit(channel::kSolverStats, m);
+  }
+  void event(const RunEvent& e) override {
+    event_t m{};
+    m.utime = to_utime(e.t);
+    m.seq = event_seq_++;
+    m.kind = static_cast<std::int8_t>(e.kind);
+    m.final = e.final;
+    m.t_s = e.t;
+    m.node = e.node;
+    m.message = e.message;
+    emit(channel::kEvent, m);
+  }
+  void set_method(const std::string& m) { method_ = m; }
+
+  template <class Msg>
+  void emit(const std::string& ch, const Msg& m) {
+    buffer_.resize(static_cast<size_t>(m.getEncodedSize()));
+    m.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
+    sink_(ch, buffer_);
+  }
+
+ private:
+  Sink sink_;
+  std::string transport_;
+  std::int64_t seed_;
+  std::string method_;
+  std::int64_t event_seq_ = 0;
+  std::vector<std::uint8_t> buffer_;
+};
+
+}  // namespace shipsim

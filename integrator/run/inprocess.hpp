@@ -1,0 +1,55 @@
+// In-process transports: hull_forces and the autopilot called directly (shipsim-run, tests), with
+// the same inputs the processes would decode from their messages.
+#pragma once
+
+#include <shipsim/rudder_cmd_t.hpp>
+
+#include "message_recorder.hpp"
+#include "shipsim/autopilot.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/ship_dynamics.hpp"
+
+namespace shipsim {
+
+class InProcessForces final : public ForceSource {
+ public:
+  explicit InProcessForces(hull::HullModel& m) : model_(m) {}
+  void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+              Eigen::Ref<ForceMatrix> F) override {
+    ++calls_;
+    for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
+  }
+
+ private:
+  hull::HullModel& model_;
+};
+
+class InProcessRudder final : public RudderSource {
+ public:
+  // `rec`, if given, records each command as a SHIPSIM_RUDDER_CMD message.
+  InProcessRudder(autopilot::HeadingLaw& law, MessageRecorder* rec) : law_(law), rec_(rec) {}
+  double command(const StateSample& s) override {
+    // The same state the autopilot process would decode from SHIPSIM_STATE.
+    const auto m = to_message(s);
+    StateVector y;
+    for (int i = 0; i < 6; ++i) {
+      y(i) = m.eta[i];
+      y(6 + i) = m.nu[i];
+    }
+    y(idx::delta) = m.rudder_rad;
+    rudder_cmd_t cmd{};
+    cmd.utime = m.utime;
+    cmd.seq = m.seq;
+    cmd.rudder_cmd_rad = law_.command(m.t_s, y);
+    cmd.heading_ref_rad = law_.heading_reference();
+    cmd.autopilot = "shipsim-run " + law_.name();
+    if (rec_) rec_->emit(channel::kRudderCmd, cmd);
+    return cmd.rudder_cmd_rad;
+  }
+
+ private:
+  autopilot::HeadingLaw& law_;
+  MessageRecorder* rec_;
+};
+
+}  // namespace shipsim

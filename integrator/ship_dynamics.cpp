@@ -1,0 +1,39 @@
+#include "shipsim/ship_dynamics.hpp"
+
+#include <algorithm>
+
+#include <Eigen/Geometry>
+
+namespace shipsim {
+
+ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
+    : props_(props), forces_(forces), tau_(6, 64) {
+  const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
+  mass_lu_.compute(M);
+}
+
+void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                       Eigen::Ref<ode::Mat> F) {
+  if (tau_.cols() < n) tau_.resize(6, n);
+  forces_.forces(n, t, Y, tau_.leftCols(n));
+  const double m = props_.mass;
+  const double T = props_.rudder_time_constant;
+  const double max_angle = props_.rudder_max_angle, max_rate = props_.rudder_max_rate;
+  for (int i = 0; i < n; ++i) {
+    const auto y = Y.col(i);
+    const double phi = y(idx::phi), theta = y(idx::theta), psi = y(idx::psi);
+    const Eigen::Vector3d v = y.segment<3>(idx::u);
+    const Eigen::Vector3d w = y.segment<3>(idx::p);
+    auto f = F.col(i);
+    f.segment<3>(idx::x) = body_to_earth(phi, theta, psi) * v;
+    f.segment<3>(idx::phi) = euler_rate_matrix(phi, theta) * w;
+    Vector6 rhs6 = tau_.col(i);
+    rhs6.head<3>() -= m * w.cross(v);
+    rhs6.tail<3>() -= w.cross(props_.inertia * w);
+    f.segment<6>(idx::nu) = mass_lu_.solve(rhs6);
+    const double target = std::clamp(delta_c_, -max_angle, max_angle);
+    f(idx::delta) = std::clamp((target - y(idx::delta)) / T, -max_rate, max_rate);
+  }
+}
+
+}  // namespace shipsim

@@ -1,0 +1,111 @@
+// The integrator base, after Drake's IntegratorBase: a non-virtual driver (fixed step on the exact
+// grid t_n = t0 + n h, or adaptive with a PI controller and exact landing on output times) around
+// one virtual hook, do_step(). Fixed-step mode still computes and reports the error estimate.
+// Workspace is allocated in initialize(); a step does not touch the heap.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "shipsim/ode_problem.hpp"
+
+namespace shipsim::ode {
+
+// A step that cannot be completed (non-finite state, Newton failure in fixed-step mode).
+class IntegrationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Statistics {
+  std::int64_t steps = 0;           // accepted
+  std::int64_t rejected_steps = 0;
+  std::int64_t f_evals = 0;         // states evaluated
+  std::int64_t rhs_calls = 0;       // batched calls
+  std::int64_t jacobian_evals = 0;
+  std::int64_t lu_decompositions = 0;
+  std::int64_t newton_iterations = 0;
+  double convergence_rate_sum = 0;  // of per-step mean Newton contraction (paper eq. 38)
+  std::int64_t convergence_rate_count = 0;
+  double last_h = 0;
+  double last_error_norm = -1;      // weighted RMS norm of the last error estimate
+  double last_h_lambda = -1;        // last dominant-eigenvalue estimate h|lambda| (eq. 43)
+  double max_h_lambda = 0;
+  std::int64_t stiff_eigen_steps = 0;  // steps with h|lambda| beyond the stability boundary
+  double stiff_eigen_first_t = std::numeric_limits<double>::quiet_NaN();
+
+  double mean_convergence_rate() const {
+    return convergence_rate_count ? convergence_rate_sum / static_cast<double>(convergence_rate_count)
+                                  : -1.0;
+  }
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual std::string name() const = 0;
+  virtual int order() const = 0;
+  // Order of the embedded (lower-order) solution the estimate uses; 0 if there is no estimate.
+  virtual int error_order() const { return 0; }
+  bool supports_error_estimation() const { return error_order() > 0; }
+
+  void set_fixed_step(double h);
+  void set_adaptive(double rtol, double atol, double h0);
+  // Tolerances used to weight the reported error norm (also in fixed-step mode).
+  void set_tolerances(double rtol, double atol) { rtol_ = rtol; atol_ = atol; }
+  bool fixed_step() const { return fixed_; }
+
+  void initialize(Problem& p, double t0, const Vec& y0);
+  // Advances to t_out (a point of the step grid in fixed mode). `stop`, if given, is asked after
+  // every accepted step; when it returns true the integrator stays at that step and advance_to
+  // returns false (the previous step is kept in previous_time()/previous_state()).
+  using StopCondition = std::function<bool(double t, const Vec& y)>;
+  bool advance_to(double t_out, const StopCondition& stop = nullptr);
+  // The right-hand side changed discontinuously (a new rudder command): drop the FSAL stage and
+  // the controller's memory.
+  void reset_history();
+
+  double time() const { return t_; }
+  const Vec& state() const { return y_; }
+  double previous_time() const { return t_prev_; }
+  const Vec& previous_state() const { return y_prev_; }
+  const Statistics& stats() const { return stats_; }
+  Statistics& mutable_stats() { return stats_; }
+
+ protected:
+  // One step of size h from (t, y): y_new and, if supported, the local error estimate err.
+  // Returns false if the step could not be computed (e.g. the Newton iteration diverged).
+  virtual bool do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) = 0;
+  virtual void do_initialize(int /*n*/) {}
+  virtual void do_accept() {}
+  virtual void do_reset_history() {}
+  // Evaluates f in one batch and counts it.
+  void eval(int n, const double* t, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F);
+  double error_norm(const Vec& err, const Vec& y, const Vec& y_new) const;
+  Problem& problem() { return *problem_; }
+  double atol() const { return atol_; }
+  double rtol() const { return rtol_; }
+
+  Statistics stats_;
+
+ private:
+  bool take_fixed_step(double t, double h);
+  Problem* problem_ = nullptr;
+  bool fixed_ = true;
+  double h_ = 0.01, rtol_ = 1e-6, atol_ = 1e-8;
+  double t0_ = 0, t_ = 0, t_prev_ = 0;
+  std::int64_t n_ = 0;  // fixed mode: steps since t0
+  double err_old_ = 1e-4;
+  Vec y_, y_prev_, y_new_, err_;
+};
+
+// Every method name make_integrator() knows, in a stable order.
+const std::vector<std::string>& method_names();
+// nullptr if the name is unknown.
+std::unique_ptr<Integrator> make_integrator(const std::string& name);
+
+}  // namespace shipsim::ode

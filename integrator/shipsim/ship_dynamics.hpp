@@ -1,0 +1,65 @@
+// The rigid-body equations of motion (paper eqs. 2-7, generalised to a full inertia tensor about
+// G, with the added mass on the left-hand side):
+//   eta' = J(eta) nu
+//   (M_RB + A) nu' = tau(t, eta, nu, delta) - [ m omega x v ; omega x (I omega) ]
+//   delta' = clamp((clamp(delta_c) - delta) / T, -rate, rate)      (steering gear, paper eq. 15)
+// with tau from a ForceSource (hull_forces, in this process or over LCM) and delta_c held over
+// each control interval.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/LU>
+
+#include "shipsim/hull_properties.hpp"
+#include "shipsim/ode_problem.hpp"
+#include "shipsim/ship_state.hpp"
+
+namespace shipsim {
+
+using ForceMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+// Raised when another node stays silent or answers with an error; names the node.
+class NodeError : public std::runtime_error {
+ public:
+  NodeError(std::string node, const std::string& what)
+      : std::runtime_error(what), node_(std::move(node)) {}
+  const std::string& node() const { return node_; }
+
+ private:
+  std::string node_;
+};
+
+class ForceSource {
+ public:
+  virtual ~ForceSource() = default;
+  // F.col(i): total external force and moment (body axes, about G) at t[i], state Y.col(i).
+  virtual void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                      Eigen::Ref<ForceMatrix> F) = 0;
+  // Batched calls made so far (LCM round trips, or in-process calls).
+  std::int64_t calls() const { return calls_; }
+
+ protected:
+  std::int64_t calls_ = 0;
+};
+
+class ShipDynamics final : public ode::Problem {
+ public:
+  ShipDynamics(const HullProperties& props, ForceSource& forces);
+  int size() const override { return kStateSize; }
+  void rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+           Eigen::Ref<ode::Mat> F) override;
+  void set_rudder_command(double delta_c) { delta_c_ = delta_c; }
+  double rudder_command() const { return delta_c_; }
+
+ private:
+  HullProperties props_;
+  ForceSource& forces_;
+  Eigen::PartialPivLU<Matrix6> mass_lu_;
+  ForceMatrix tau_;
+  double delta_c_ = 0;
+};
+
+}  // namespace shipsim

@@ -1,0 +1,85 @@
+// The lock-step run (../shared/DESIGN.md, "Lock-step protocol"), the same whatever carries the
+// messages: at each control instant t_k = t0 + k dt the state goes out, the rudder command comes
+// back, and the integrator advances to t_(k+1) with the command held. Capsize is declared when |roll|
+// exceeds the configured angle, located between the two steps that bracket it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "shipsim/config.hpp"
+#include "shipsim/hull_properties.hpp"
+#include "shipsim/integrator.hpp"
+#include "shipsim/ship_dynamics.hpp"
+
+namespace shipsim {
+
+struct RunSettings {
+  std::string scenario;
+  std::string method;
+  bool fixed = true;
+  double h = 0.05, rtol = 1e-6, atol = 1e-8;
+  double t0 = 0, t_end = 60, output_dt = 0.1;
+  double capsize_roll = 1.2;  // [rad]
+  // Validates the [integrator] and [run] keys (method names, the step grid); throws ConfigError.
+  static RunSettings from_config(const Config& c);
+};
+
+struct StateSample {
+  std::int64_t seq = 0;
+  double t = 0;
+  StateVector y = StateVector::Zero();
+  double rudder_cmd = 0;  // command held over the interval that ended here
+};
+
+struct IntervalStats {
+  std::int64_t seq = 0;
+  double t = 0;
+  const ode::Statistics* stats = nullptr;
+  std::int64_t force_calls = 0;
+  double wall_step_s = 0, wall_total_s = 0;
+  bool stiff_eigen = false, stiff_beta = false;
+};
+
+struct RunEvent {
+  enum Kind : int { kEnd = 0, kCapsize = 1, kError = 2, kStiffness = 3, kInfo = 4 };
+  Kind kind = kInfo;
+  bool final = false;
+  double t = 0;
+  std::string node, message;
+};
+
+// Where the run's messages go: published over LCM, or written straight to a log.
+class Recorder {
+ public:
+  virtual ~Recorder() = default;
+  virtual void run_info(const RunSettings& s, const Config& c) = 0;
+  virtual void state(const StateSample& s) = 0;
+  virtual void stats(const IntervalStats& s) = 0;
+  virtual void event(const RunEvent& e) = 0;
+};
+
+// Answers the commanded rudder angle for a published state.
+class RudderSource {
+ public:
+  virtual ~RudderSource() = default;
+  virtual double command(const StateSample& s) = 0;
+};
+
+struct RunResult {
+  int exit_code = 0;  // 0: end or capsize; 1: error
+  bool capsized = false;
+  double capsize_time = 0;
+  double t_final = 0;
+  StateVector y_final = StateVector::Zero();
+  std::string error;
+};
+
+StateVector initial_state(const Config& c, const HullProperties& p);
+
+RunResult run_simulation(const RunSettings& settings, const Config& config,
+                         const HullProperties& props, ForceSource& forces, RudderSource& rudder,
+                         Recorder& recorder);
+
+}  // namespace shipsim

@@ -1,0 +1,150 @@
+#include "shipsim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace shipsim {
+
+namespace {
+bool on_grid(double x, double h) {
+  const double n = x / h;
+  return std::abs(n - std::round(n)) < 1e-9 * std::max(1.0, n);
+}
+}  // namespace
+
+RunSettings RunSettings::from_config(const Config& c) {
+  RunSettings s;
+  s.scenario = c.str("scenario.name");
+  s.method = c.str("integrator.method");
+  s.fixed = c.str("integrator.mode") == "fixed";
+  s.h = c.number("integrator.h");
+  s.rtol = c.number("integrator.rtol");
+  s.atol = c.number("integrator.atol");
+  s.t_end = c.number("integrator.t_end");
+  s.output_dt = c.number("integrator.output_dt");
+  s.capsize_roll = deg2rad(c.number("run.capsize_roll_deg"));
+  auto integ = ode::make_integrator(s.method);
+  if (!integ) {
+    std::string names;
+    for (const auto& n : ode::method_names()) names += (names.empty() ? "" : ", ") + n;
+    c.fail("integrator.method", "unknown method (allowed: " + names + ")");
+  }
+  if (!s.fixed && !integ->supports_error_estimation()) {
+    c.fail("integrator.mode", "method " + s.method +
+                                  " has no error estimate, so it runs in fixed-step mode only");
+  }
+  if (s.fixed && !on_grid(s.output_dt, s.h)) {
+    c.fail("integrator.output_dt", "must be a whole multiple of integrator.h = " +
+                                       c.str("integrator.h") + " in fixed-step mode");
+  }
+  if (s.fixed && !on_grid(s.t_end, s.h)) {
+    c.fail("integrator.t_end",
+           "must be a whole multiple of integrator.h = " + c.str("integrator.h") +
+               " in fixed-step mode");
+  }
+  return s;
+}
+
+StateVector initial_state(const Config& c, const HullProperties& p) {
+  StateVector y = StateVector::Zero();
+  y(idx::z) = p.equilibrium_z + c.number("initial.heave_m");
+  y(idx::phi) = deg2rad(c.number("initial.roll_deg"));
+  y(idx::theta) = p.equilibrium_theta + deg2rad(c.number("initial.pitch_deg"));
+  y(idx::psi) = deg2rad(c.number("initial.heading_deg"));
+  y(idx::u) = c.number("initial.speed_mps");
+  y(idx::p) = deg2rad(c.number("initial.roll_rate_degps"));
+  return y;
+}
+
+RunResult run_simulation(const RunSettings& s, const Config& config, const HullProperties& props,
+                         ForceSource& forces, RudderSource& rudder, Recorder& recorder) {
+  RunResult result;
+  ShipDynamics dynamics(props, forces);
+  auto integ = ode::make_integrator(s.method);
+  if (s.fixed) {
+    integ->set_fixed_step(s.h);
+    integ->set_tolerances(s.rtol, s.atol);
+  } else {
+    integ->set_adaptive(s.rtol, s.atol, s.h);
+  }
+  const ode::Vec y0 = initial_state(config, props);
+  integ->initialize(dynamics, s.t0, y0);
+
+  recorder.run_info(s, config);
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  auto last_wall = wall0;
+  StateSample sample;
+  sample.y = y0;
+  sample.t = s.t0;
+  const auto capsized = [&](double, const ode::Vec& y) {
+    return std::abs(y(idx::phi)) > s.capsize_roll;
+  };
+  std::string node = "integrator";
+  try {
+    for (std::int64_t k = 0;; ++k) {
+      sample.seq = k;
+      sample.t = integ->time();
+      sample.y = integ->state();
+      recorder.state(sample);
+      if (sample.t >= s.t_end - 1e-9) {
+        recorder.event({RunEvent::kEnd, true, sample.t, "integrator",
+                        "reached t_end = " + std::to_string(s.t_end) + " s"});
+        break;
+      }
+      node = "autopilot";
+      const double delta_c = rudder.command(sample);
+      if (!std::isfinite(delta_c)) throw NodeError("autopilot", "non-finite rudder command");
+      node = "integrator";
+      dynamics.set_rudder_command(delta_c);
+      integ->reset_history();
+      const double t_next = std::min(s.t0 + static_cast<double>(k + 1) * s.output_dt, s.t_end);
+      const bool reached = integ->advance_to(t_next, capsized);
+      sample.rudder_cmd = delta_c;
+      const auto now = Clock::now();
+      IntervalStats st;
+      st.seq = k;
+      st.t = integ->time();
+      st.stats = &integ->stats();
+      st.force_calls = forces.calls();
+      st.wall_step_s = std::chrono::duration<double>(now - last_wall).count();
+      st.wall_total_s = std::chrono::duration<double>(now - wall0).count();
+      last_wall = now;
+      recorder.stats(st);
+      if (!reached) {
+        // Capsize: locate the crossing of |roll| by linear interpolation between the two steps.
+        const double p0 = std::abs(integ->previous_state()(idx::phi));
+        const double p1 = std::abs(integ->state()(idx::phi));
+        const double t0 = integ->previous_time(), t1 = integ->time();
+        const double frac = p1 > p0 ? (s.capsize_roll - p0) / (p1 - p0) : 1.0;
+        result.capsized = true;
+        result.capsize_time = t0 + std::clamp(frac, 0.0, 1.0) * (t1 - t0);
+        sample.seq = k + 1;
+        sample.t = integ->time();
+        sample.y = integ->state();
+        recorder.state(sample);
+        std::ostringstream msg;
+        msg.precision(10);
+        msg << "capsized: |roll| passed " << rad2deg(s.capsize_roll) << " deg at t = "
+            << result.capsize_time << " s";
+        recorder.event({RunEvent::kCapsize, true, result.capsize_time, "integrator", msg.str()});
+        break;
+      }
+    }
+  } catch (const NodeError& e) {
+    result.exit_code = 1;
+    result.error = e.what();
+    recorder.event({RunEvent::kError, true, integ->time(), e.node(), e.what()});
+  } catch (const ode::IntegrationError& e) {
+    result.exit_code = 1;
+    result.error = e.what();
+    recorder.event({RunEvent::kError, true, integ->time(), "integrator", e.what()});
+  }
+  result.t_final = integ->time();
+  result.y_final = integ->state();
+  return result;
+}
+
+}  // namespace shipsim

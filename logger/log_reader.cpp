@@ -1,0 +1,313 @@
+#include "shipsim/log_reader.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <lcm/lcm-cpp.hpp>
+#include <shipsim/force_reply_t.hpp>
+#include <shipsim/force_request_t.hpp>
+#include <shipsim/hull_properties_t.hpp>
+#include <shipsim/rudder_cmd_t.hpp>
+#include <shipsim/wave_field_t.hpp>
+
+#include "shipsim/config.hpp"
+#include "shipsim/json_writer.hpp"
+
+namespace shipsim::logs {
+
+std::int64_t fingerprint(const void* data, std::size_t size) {
+  if (size < 8) return 0;
+  const auto* b = static_cast<const std::uint8_t*>(data);
+  std::uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v = (v << 8) | b[i];
+  return static_cast<std::int64_t>(v);
+}
+
+void for_each_event(const std::string& path, const std::function<void(const RawEvent&)>& visit) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    RawEvent e;
+    e.timestamp = ev->timestamp;
+    e.channel = ev->channel;
+    e.data = static_cast<const std::uint8_t*>(ev->data);
+    e.size = static_cast<std::size_t>(ev->datalen);
+    visit(e);
+  }
+}
+
+namespace {
+
+template <class Msg>
+bool decode(const RawEvent& e, Msg& m) {
+  return fingerprint(e.data, e.size) == Msg::getHash() &&
+         m.decode(e.data, 0, static_cast<int>(e.size)) >= 0;
+}
+
+// Sequence numbers seen per channel (per client for request/reply channels).
+struct SeqTracker {
+  std::map<std::string, std::set<std::int64_t>> seen;
+  void add(const std::string& key, std::int64_t v) { seen[key].insert(v); }
+  std::map<std::string, std::int64_t> gaps() const {
+    std::map<std::string, std::int64_t> out;
+    for (const auto& [key, s] : seen) {
+      const std::string ch = key.substr(0, key.find('#'));
+      const std::int64_t span = *s.rbegin() - *s.begin() + 1;
+      out[ch] += span - static_cast<std::int64_t>(s.size());
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+Summary summarize(const std::string& path) {
+  Summary s;
+  SeqTracker seqs;
+  const std::set<std::int64_t> known = {
+      wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
+      force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
+      solver_stats_t::getHash(), event_t::getHash(),          run_info_t::getHash()};
+  for_each_event(path, [&](const RawEvent& e) {
+    ++s.messages[e.channel];
+    const std::int64_t fp = fingerprint(e.data, e.size);
+    if (!known.count(fp)) {
+      ++s.unknown_messages;
+      return;
+    }
+    run_info_t ri;
+    ship_state_t st;
+    solver_stats_t ss;
+    event_t ev;
+    force_request_t rq;
+    force_reply_t rp;
+    rudder_cmd_t rc;
+    wave_field_t wf;
+    hull_properties_t hp;
+    if (decode(e, ri)) {
+      if (!s.run_info) s.run_info = ri;
+    } else if (decode(e, st)) {
+      ++s.states;
+      seqs.add(e.channel, st.seq);
+      s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
+      if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
+    } else if (decode(e, ss)) {
+      seqs.add(e.channel, ss.seq);
+      if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
+    } else if (decode(e, ev)) {
+      seqs.add(e.channel, ev.seq);
+      if (ev.final) s.final_event = ev;
+    } else if (decode(e, rq)) {
+      seqs.add(e.channel + "#" + std::to_string(rq.client_id), rq.request_id);
+    } else if (decode(e, rp)) {
+      seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
+    } else if (decode(e, rc)) {
+      seqs.add(e.channel, rc.seq);
+    } else if (decode(e, wf)) {
+      seqs.add(e.channel, wf.seq);
+    } else if (decode(e, hp)) {
+      seqs.add(e.channel, hp.seq);
+    } else {
+      ++s.bad_messages;
+    }
+  });
+  s.seq_gaps = seqs.gaps();
+  for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
+  if (s.run_info) {
+    s.scenario = s.run_info->scenario;
+    s.method = s.run_info->method;
+    s.transport = s.run_info->transport;
+    try {
+      const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
+      s.t_end_s = c.number("integrator.t_end");
+    } catch (const ConfigError&) {
+      s.t_end_s = 0;  // a log of another version: keep what we can
+    }
+  }
+  if (s.final_event && s.final_event->kind == event_t::CAPSIZE) {
+    s.capsized = true;
+    s.capsize_time_s = s.final_event->t_s;
+  }
+  if (s.last_stats) {
+    s.wall_s = s.last_stats->wall_total_s;
+    s.force_round_trips = s.last_stats->force_calls;
+  }
+  if (s.final_state && s.wall_s > 0) s.realtime_factor = s.final_state->t_s / s.wall_s;
+  return s;
+}
+
+void write_json(const Summary& s, std::ostream& out) {
+  JsonWriter j(out);
+  j.begin_object();
+  j.key("scenario").value(s.scenario);
+  j.key("method").value(s.method);
+  j.key("transport").value(s.transport);
+  j.key("t_end_s").value(s.t_end_s);
+  j.key("final_state");
+  if (s.final_state) {
+    j.begin_object();
+    j.key("t").value(s.final_state->t_s);
+    j.key("eta").array(s.final_state->eta, 6);
+    j.key("nu").array(s.final_state->nu, 6);
+    j.key("rudder_rad").value(s.final_state->rudder_rad);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("states").value(s.states);
+  j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
+  j.key("capsized").value(s.capsized);
+  j.key("capsize_time_s");
+  if (s.capsize_time_s) j.value(*s.capsize_time_s); else j.null();
+  j.key("end");
+  if (s.final_event) {
+    j.begin_object();
+    j.key("kind").value(static_cast<int>(s.final_event->kind));
+    j.key("node").value(s.final_event->node);
+    j.key("message").value(s.final_event->message);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("wall_s").value(s.wall_s);
+  j.key("realtime_factor").value(s.realtime_factor);
+  j.key("force_round_trips").value(s.force_round_trips);
+  j.key("f_evals").value(s.last_stats ? s.last_stats->f_evals : 0);
+  j.key("steps").value(s.last_stats ? s.last_stats->steps : 0);
+  j.key("messages").begin_object();
+  for (const auto& [ch, n] : s.messages) j.key(ch).value(n);
+  j.end_object();
+  j.key("seq_gaps").begin_object();
+  for (const auto& [ch, n] : s.seq_gaps) j.key(ch).value(n);
+  j.end_object();
+  j.key("unknown_messages").value(s.unknown_messages);
+  j.key("bad_messages").value(s.bad_messages);
+  j.end_object();
+  out << "\n";
+}
+
+void write_text(const Summary& s, std::ostream& out) {
+  char buf[256];
+  out << "scenario    " << s.scenario << " (" << s.transport << ", method " << s.method << ")\n";
+  if (s.run_info) out << "software    shipsim " << s.run_info->version << ", seed " << s.run_info->seed << "\n";
+  if (s.final_state) {
+    std::snprintf(buf, sizeof buf, "simulated   %.3f s of %.3f s in %.3f s wall (%.1fx real time)\n",
+                  s.final_state->t_s, s.t_end_s, s.wall_s, s.realtime_factor);
+    out << buf;
+    const auto& f = *s.final_state;
+    std::snprintf(buf, sizeof buf,
+                  "final       x %.3f y %.3f z %.4f m, roll %.3f pitch %.3f yaw %.3f deg\n", f.eta[0],
+                  f.eta[1], f.eta[2], rad2deg(f.eta[3]), rad2deg(f.eta[4]), rad2deg(f.eta[5]));
+    out << buf;
+    std::snprintf(buf, sizeof buf, "            u %.4f v %.4f w %.4f m/s, rudder %.3f deg\n", f.nu[0],
+                  f.nu[1], f.nu[2], rad2deg(f.rudder_rad));
+    out << buf;
+  }
+  std::snprintf(buf, sizeof buf, "max |roll|  %.3f deg\n", s.max_abs_roll_deg);
+  out << buf;
+  if (s.capsized) {
+    std::snprintf(buf, sizeof buf, "capsize     at t = %.4f s\n", *s.capsize_time_s);
+    out << buf;
+  } else {
+    out << "capsize     none\n";
+  }
+  if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
+  out << "force calls " << s.force_round_trips << "\n";
+  out << "messages    (channel: count, seq gaps)\n";
+  for (const auto& [ch, n] : s.messages) {
+    out << "  " << ch << ": " << n << ", " << s.seq_gaps.at(ch) << "\n";
+  }
+  if (s.unknown_messages || s.bad_messages) {
+    out << "unreadable  " << s.unknown_messages << " unknown type, " << s.bad_messages
+        << " failed to decode\n";
+  }
+}
+
+void write_csv(const std::string& path, const std::string& channel, std::ostream& out) {
+  auto num = [&](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    out << buf;
+  };
+  bool header = false;
+  for_each_event(path, [&](const RawEvent& e) {
+    if (e.channel != channel) return;
+    ship_state_t st;
+    solver_stats_t ss;
+    if (decode(e, st)) {
+      if (!header) {
+        out << "seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
+               "r_radps,rudder_rad,rudder_cmd_rad\n";
+        header = true;
+      }
+      out << st.seq << ',';
+      num(st.t_s);
+      for (double v : st.eta) { out << ','; num(v); }
+      for (double v : st.nu) { out << ','; num(v); }
+      out << ',';
+      num(st.rudder_rad);
+      out << ',';
+      num(st.rudder_cmd_rad);
+      out << '\n';
+    } else if (decode(e, ss)) {
+      if (!header) {
+        out << "seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"
+               "lu_decompositions,newton_iterations,mean_convergence_rate,error_norm,h_lambda,"
+               "stiff_eigen,stiff_beta,wall_step_s,wall_total_s\n";
+        header = true;
+      }
+      out << ss.seq << ',';
+      num(static_cast<double>(ss.utime) * 1e-6);
+      out << ',' << ss.method << ',';
+      num(ss.h_s);
+      out << ',' << ss.steps << ',' << ss.rejected_steps << ',' << ss.f_evals << ','
+          << ss.force_calls << ',' << ss.jacobian_evals << ',' << ss.lu_decompositions << ','
+          << ss.newton_iterations << ',';
+      num(ss.mean_convergence_rate);
+      out << ',';
+      num(ss.error_norm);
+      out << ',';
+      num(ss.h_lambda);
+      out << ',' << int(ss.stiff_eigen) << ',' << int(ss.stiff_beta) << ',';
+      num(ss.wall_step_s);
+      out << ',';
+      num(ss.wall_total_s);
+      out << '\n';
+    }
+  });
+  if (!header) {
+    throw std::invalid_argument("no tabulable messages on channel '" + channel +
+                                "' (supported: SHIPSIM_STATE, SHIPSIM_SOLVER_STATS)");
+  }
+}
+
+struct LogWriter::Impl {
+  explicit Impl(const std::string& p) : log(p, "w") {}
+  lcm::LogFile log;
+  std::int64_t eventnum = 0;
+};
+
+LogWriter::LogWriter(const std::string& path) : impl_(new Impl(path)) {
+  if (!impl_->log.good()) {
+    delete impl_;
+    throw std::runtime_error(path + ": cannot create the log");
+  }
+}
+
+LogWriter::~LogWriter() { delete impl_; }
+
+void LogWriter::write(const std::string& channel, const std::vector<std::uint8_t>& data) {
+  lcm::LogEvent ev{};
+  ev.eventnum = impl_->eventnum++;
+  ev.timestamp = std::chrono::duration_cast<std::chrono::microseconds>(
+                     std::chrono::system_clock::now().time_since_epoch())
+                     .count();
+  ev.channel = channel;
+  ev.datalen = static_cast<std::int32_t>(data.size());
+  ev.data = const_cast<std::uint8_t*>(data.data());
+  if (impl_->log.writeEvent(&ev) != 0) throw std::runtime_error("writing the log failed");
+}
+
+}  // namespace shipsim::logs

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests, one executable per library.
+function(shipsim_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main shipsim_warnings)
+  target_compile_definitions(${name} PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+shipsim_unit_test(common_test unit/config_test.cpp unit/frames_test.cpp)
+target_link_libraries(common_test PRIVATE shipsim_common)
+
+shipsim_unit_test(wave_test unit/wave_test.cpp)
+target_link_libraries(wave_test PRIVATE shipsim_wave shipsim_lcmtypes)
+
+shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp unit/hull_forces_test.cpp)
+target_link_libraries(hull_test PRIVATE shipsim_hull)
+
+shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp)
+target_link_libraries(integrator_test PRIVATE shipsim_integrator)
+
+shipsim_unit_test(ship_test unit/sign_conventions_test.cpp)
+target_link_libraries(ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
+# Integration tests of the process network (each in its own network namespace).
+find_program(UNSHARE unshare REQUIRED)
+function(shipsim_net_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/${script})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    TIMEOUT 300)
+endfunction()
+shipsim_net_test(launch_default launch_default.sh)
+shipsim_net_test(run_matches_launch run_matches_launch.sh)
+shipsim_net_test(concurrent_launches concurrent_launches.sh)
+shipsim_net_test(hull_killed hull_killed.sh)
+shipsim_net_test(bad_input bad_input.sh)
+
+# docs/SCENARIO_KEYS.md is generated from the schema; it must match the programs.
+add_test(NAME scenario_keys_doc_is_current
+  COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/generate-key-reference ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md && diff -u ${PROJECT_SOURCE_DIR}/docs/SCENARIO_KEYS.md ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md")

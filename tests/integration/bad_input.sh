@@ -1,0 +1,34 @@
+# A malformed scenario, an unknown key, a bad value, an unknown method and a broken hull file each
+# give one line naming the file (and line) or the override, and exit status 2; nothing is written.
+. "$(dirname "$0")/lib.sh"
+expect_error() {  # expect_error WHAT PATTERN COMMAND...
+  local what=$1 pattern=$2
+  shift 2
+  "$@" > "$TMP/out" 2> "$TMP/err"
+  local rc=$?
+  check "$what: exit status 2 (was $rc)" [ "$rc" = 2 ]
+  check "$what: one line on stderr ($(wc -l < "$TMP/err"))" [ "$(wc -l < "$TMP/err")" = 1 ]
+  check "$what: names '$pattern' ($(cat "$TMP/err"))" grep -qF -- "$pattern" "$TMP/err"
+}
+printf '[integrator]\nh = 0.05\nthis line is wrong\n' > "$TMP/malformed.ini"
+printf '[integrator]\nmethod = rk4\nstep = 0.1\n' > "$TMP/unknown.ini"
+printf 'shipsim-hull 1\nlpp 10\nbeam 2\ndepth 1\ndraft 0.5\nkg 0.5\nstation 0\n0 0\n1 oops\n' > "$TMP/broken.hull"
+printf '[ship]\nhull = broken.hull\n' > "$TMP/broken_hull.ini"
+for tool in launch run; do
+  if [ $tool = launch ]; then cmd=("$LAUNCH" --out "$TMP/out-$tool"); flag=--scenario
+  else cmd=("$BIN/shipsim-run" --out "$TMP/out-$tool"); flag=--config; fi
+  expect_error "$tool malformed" "$TMP/malformed.ini:3: malformed line" "${cmd[@]}" $flag "$TMP/malformed.ini"
+  expect_error "$tool unknown key" "$TMP/unknown.ini:3: unknown key 'integrator.step'" \
+    "${cmd[@]}" $flag "$TMP/unknown.ini"
+  expect_error "$tool bad value" "--set integrator.h=-0.1: integrator.h = '-0.1': expected a number > 0" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set integrator.h=-0.1
+  expect_error "$tool unknown method" "integrator.method = 'euler': unknown method (allowed: rk4" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set integrator.method=euler
+  expect_error "$tool broken hull file" "$TMP/broken.hull:9: expected an offset" \
+    "${cmd[@]}" $flag "$TMP/broken_hull.ini"
+  check "$tool: no output directory was written" [ ! -e "$TMP/out-$tool" ]
+done
+expect_error "launch unknown option" "unknown option '--frobnicate'" "$LAUNCH" --frobnicate
+expect_error "integrator off-grid output" "integrator.output_dt = '0.125'" \
+  "$BIN/shipsim-integrator" --config "$ROOT/scenarios/default.ini" --set integrator.output_dt=0.125 --check
+finish

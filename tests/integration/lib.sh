@@ -1,0 +1,45 @@
+# Shared by the integration tests: runs the calling test inside a private network namespace
+# (loopback up, multicast routed on it), so its LCM traffic can reach nothing else, and gives it a
+# clean scratch directory. Needs root (CI runs as root).
+set -u
+if [ -z "${SHIPSIM_IN_NETNS:-}" ]; then
+  exec unshare -n env SHIPSIM_IN_NETNS=1 bash "$0" "$@"
+fi
+ip link set lo up
+ip link set lo multicast on
+ip route add 224.0.0.0/4 dev lo
+
+ROOT=${SHIPSIM_ROOT:?}
+BIN=${SHIPSIM_BIN_DIR:?}
+NAME=$(basename "$0" .sh)
+TMP=${SHIPSIM_TEST_TMP:-/tmp/shipsim-tests}/$NAME
+rm -rf "$TMP"
+mkdir -p "$TMP"
+export SHIPSIM_BIN_DIR="$BIN"
+LAUNCH="$ROOT/scripts/shipsim-launch"
+passed=0
+failed=0
+
+check() {  # check DESCRIPTION COMMAND...: one assertion
+  local what=$1
+  shift
+  if "$@"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAILED: $what" >&2
+  fi
+}
+finish() {
+  echo "$NAME: $passed passed, $failed failed"
+  [ "$failed" = 0 ]
+  exit $?
+}
+# A private copy of a scenario, so this test's processes can be told apart by their command line.
+scenario_copy() {
+  local src=$1 dst=$2
+  sed "s|^hull = \.\./hulls/|hull = $ROOT/hulls/|" "$src" > "$dst"
+}
+leftover_processes() {  # processes whose command line names this test's scratch directory
+  pgrep -f -- "$TMP" | grep -v "^$$\$" || true
+}

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "shipsim/config.hpp"
+
+using shipsim::Config;
+using shipsim::ConfigError;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("shipsim_cfg_" + name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string error_of(const std::string& file, const std::vector<std::string>& sets = {}) {
+  try {
+    Config::load(file, sets);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Config, DefaultsLoadAndValidate) {
+  const Config c = Config::load("", {});
+  EXPECT_EQ(c.str("integrator.method"), "rk4");
+  EXPECT_DOUBLE_EQ(c.number("integrator.h"), 0.05);
+  EXPECT_FALSE(c.is_set("integrator.h"));
+}
+
+TEST(Config, FileAndOverridePrecedence) {
+  const auto f = write_file("prec.ini", "[integrator]\nh = 0.02  # comment\nt_end = 5\n");
+  const Config c = Config::load(f, {"integrator.h=0.01"});
+  EXPECT_DOUBLE_EQ(c.number("integrator.h"), 0.01);
+  EXPECT_DOUBLE_EQ(c.number("integrator.t_end"), 5.0);
+  EXPECT_EQ(c.origin("integrator.t_end"), f + ":3");
+  EXPECT_EQ(c.origin("integrator.h"), "--set integrator.h=0.01");
+}
+
+TEST(Config, UnknownKeyNamesFileLineKeyAndAllowed) {
+  const auto f = write_file("unknown.ini", "[integrator]\nh = 0.1\nstepsize = 3\n");
+  const std::string e = error_of(f);
+  EXPECT_NE(e.find(f + ":3"), std::string::npos) << e;
+  EXPECT_NE(e.find("integrator.stepsize"), std::string::npos) << e;
+  EXPECT_NE(e.find("t_end"), std::string::npos) << e;  // the allowed keys
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line";
+}
+
+TEST(Config, MalformedLineNamesFileAndLine) {
+  const auto f = write_file("malformed.ini", "[wave]\nheight_m 2\n");
+  const std::string e = error_of(f);
+  EXPECT_NE(e.find(f + ":2"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed"), std::string::npos) << e;
+}
+
+TEST(Config, BadValuesSayWhatIsAllowed) {
+  EXPECT_NE(error_of("", {"integrator.h=-1"}).find("a number > 0"), std::string::npos);
+  EXPECT_NE(error_of("", {"integrator.h=abc"}).find("integrator.h"), std::string::npos);
+  EXPECT_NE(error_of("", {"wave.type=tsunami"}).find("one of: regular, none"), std::string::npos);
+  EXPECT_NE(error_of("", {"integrator.nope=1"}).find("unknown key"), std::string::npos);
+  EXPECT_NE(error_of("", {"noequals"}).find("section.key=value"), std::string::npos);
+  const auto f = write_file("twice.ini", "[wave]\nheight_m = 1\nheight_m = 2\n");
+  EXPECT_NE(error_of(f).find("given twice"), std::string::npos);
+}
+
+TEST(Config, ResolvedIniReloadsToTheSameValues) {
+  const Config a = Config::load("", {"wave.height_m=3.5", "integrator.method=merson"});
+  const Config b = Config::from_ini_text(a.to_ini(), "roundtrip");
+  for (const auto& k : Config::schema()) {
+    if (k.is_path) continue;  // written resolved
+    EXPECT_EQ(a.str(k.key), b.str(k.key)) << k.key;
+  }
+}

@@ -1,0 +1,196 @@
+// Every method of the registry: measured order of convergence, adaptive accuracy, the exact step
+// grid, FSAL bookkeeping. A typed-by-name suite, so a new method is tested by adding its name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "shipsim/butcher_tableau.hpp"
+#include "shipsim/integrator.hpp"
+
+using namespace shipsim::ode;
+
+namespace {
+
+// Logistic growth y' = y (1 - y): autonomous, nonlinear, y = 1 / (1 + (1/y0 - 1) e^-t).
+struct Logistic final : Problem {
+  int size() const override { return 1; }
+  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
+    for (int i = 0; i < n; ++i) F(0, i) = Y(0, i) * (1 - Y(0, i));
+  }
+  static double exact(double t) { return 1.0 / (1.0 + 9.0 * std::exp(-t)); }  // y0 = 0.1
+};
+
+// y' = -2 t y^2: non-autonomous, nonlinear, y = 1 / (1 + t^2).
+struct Riccati final : Problem {
+  int size() const override { return 1; }
+  void rhs(int n, const double* t, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
+    for (int i = 0; i < n; ++i) F(0, i) = -2 * t[i] * Y(0, i) * Y(0, i);
+  }
+  static double exact(double t) { return 1.0 / (1.0 + t * t); }
+};
+
+// A 2-D nonlinear oscillator with exact solution: rotation at rate w(r) = 1 + r^2, r constant.
+struct NonlinearRotation final : Problem {
+  int size() const override { return 2; }
+  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
+    for (int i = 0; i < n; ++i) {
+      const double w = 1 + Y(0, i) * Y(0, i) + Y(1, i) * Y(1, i);
+      F(0, i) = -w * Y(1, i);
+      F(1, i) = w * Y(0, i);
+    }
+  }
+};
+
+template <class P>
+double global_error(const std::string& method, double T, int steps, double y0,
+                    double (*exact)(double)) {
+  P p;
+  auto integ = make_integrator(method);
+  integ->set_fixed_step(T / steps);
+  Vec y(1);
+  y << y0;
+  integ->initialize(p, 0.0, y);
+  integ->advance_to(T);
+  return std::abs(integ->state()(0) - exact(T));
+}
+
+// Halves the step until the error nears rounding; the order is the slope of the last halving
+// whose finer error is still clearly above it (the asymptotic regime, where e ~ C h^p).
+double asymptotic_order(const std::function<double(int)>& error_with_steps) {
+  double coarse = error_with_steps(8);
+  double order = 0;
+  for (int n = 16; n <= 8192; n *= 2) {
+    const double fine = error_with_steps(n);
+    if (fine < 1e-12) break;
+    order = std::log2(coarse / fine);
+    coarse = fine;
+  }
+  return order;
+}
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(EveryMethod, OrderOnAutonomousNonlinearProblem) {
+  const int p = make_integrator(GetParam())->order();
+  const double order = asymptotic_order([&](int n) {
+    NonlinearRotation prob;
+    auto integ = make_integrator(GetParam());
+    const double T = 5.0, w = 1 + 0.36;
+    integ->set_fixed_step(T / n);
+    Vec y(2);
+    y << 0.6, 0.0;
+    integ->initialize(prob, 0.0, y);
+    integ->advance_to(T);
+    return std::hypot(integ->state()(0) - 0.6 * std::cos(w * T),
+                      integ->state()(1) - 0.6 * std::sin(w * T));
+  });
+  EXPECT_NEAR(order, p, 0.3);
+}
+
+TEST_P(EveryMethod, OrderOnNonAutonomousProblem) {
+  const int p = make_integrator(GetParam())->order();
+  const double order = asymptotic_order([&](int n) {
+    return global_error<Riccati>(GetParam(), 3.0, n, 1.0, &Riccati::exact);
+  });
+  EXPECT_NEAR(order, p, 0.3);
+}
+
+TEST_P(EveryMethod, FixedStepLandsExactlyOnTheGrid) {
+  Logistic p;
+  auto integ = make_integrator(GetParam());
+  integ->set_fixed_step(0.1);
+  Vec y(1);
+  y << 0.1;
+  integ->initialize(p, 2.0, y);
+  for (int k = 1; k <= 30; ++k) {
+    integ->advance_to(2.0 + 0.3 * k);
+    EXPECT_EQ(integ->time(), 2.0 + 0.1 * (3 * k)) << "t_n = t0 + n h, never accumulated";
+  }
+  EXPECT_EQ(integ->stats().steps, 90);
+  EXPECT_THROW(integ->advance_to(11.05), std::invalid_argument);
+}
+
+TEST_P(EveryMethod, AdaptiveModeMeetsItsTolerance) {
+  auto integ = make_integrator(GetParam());
+  if (!integ->supports_error_estimation()) {
+    EXPECT_THROW(integ->set_adaptive(1e-6, 1e-9, 0.1), std::invalid_argument);
+    return;
+  }
+  NonlinearRotation p;
+  for (double tol : {1e-5, 1e-8}) {
+    integ->set_adaptive(tol, tol, 0.01);
+    Vec y(2);
+    y << 0.6, 0.0;
+    integ->initialize(p, 0.0, y);
+    const double T = 10.0, w = 1 + 0.36;
+    ASSERT_TRUE(integ->advance_to(T));
+    EXPECT_EQ(integ->time(), T);
+    const double err = std::hypot(integ->state()(0) - 0.6 * std::cos(w * T),
+                                  integ->state()(1) - 0.6 * std::sin(w * T));
+    // Global error over ~2 revolutions: within a modest multiple of the local tolerance.
+    EXPECT_LT(err, 50 * tol) << "tol " << tol;
+    EXPECT_GT(integ->stats().steps, 5);
+  }
+}
+
+TEST_P(EveryMethod, StopConditionHaltsAtTheStep) {
+  Logistic p;
+  auto integ = make_integrator(GetParam());
+  integ->set_fixed_step(0.05);
+  Vec y(1);
+  y << 0.1;
+  integ->initialize(p, 0.0, y);
+  const bool reached = integ->advance_to(10.0, [](double, const Vec& v) { return v(0) > 0.5; });
+  EXPECT_FALSE(reached);
+  EXPECT_GT(integ->state()(0), 0.5);
+  EXPECT_LE(integ->previous_state()(0), 0.5);
+  EXPECT_NEAR(integ->time() - integ->previous_time(), 0.05, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryMethod, ::testing::ValuesIn(method_names()),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string n = p.param;
+                           for (auto& ch : n) if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+TEST(Fsal, DormandPrinceAndHighamHallReuseTheLastStage) {
+  for (const char* m : {"dopri5", "higham-hall"}) {
+    Logistic p;
+    auto integ = make_integrator(m);
+    integ->set_fixed_step(0.1);
+    Vec y(1);
+    y << 0.1;
+    integ->initialize(p, 0.0, y);
+    integ->advance_to(1.0);
+    EXPECT_EQ(integ->stats().f_evals, 7 + 9 * 6) << m;  // 7 stages, then 6 new ones per step
+    integ->reset_history();
+    integ->advance_to(1.1);
+    EXPECT_EQ(integ->stats().f_evals, 7 + 9 * 6 + 7) << m;
+  }
+}
+
+TEST(Tableaux, RegistryIsConsistent) {
+  for (const auto& t : all_tableaux()) {
+    ASSERT_EQ(t.A.size(), static_cast<size_t>(t.stages * t.stages)) << t.method;
+    ASSERT_EQ(t.b.size(), static_cast<size_t>(t.stages)) << t.method;
+    ASSERT_EQ(t.c.size(), static_cast<size_t>(t.stages)) << t.method;
+    double sb = 0;
+    for (double b : t.b) sb += b;
+    EXPECT_NEAR(sb, 1.0, 1e-15) << t.method;
+    for (int i = 0; i < t.stages; ++i) {
+      double row = 0;
+      for (int j = 0; j < t.stages; ++j) row += t.a(i, j);
+      EXPECT_NEAR(row, t.c[static_cast<size_t>(i)], 1e-15) << t.method << " row " << i;
+    }
+    if (t.fsal) {
+      for (int j = 0; j < t.stages; ++j) {
+        EXPECT_EQ(t.a(t.stages - 1, j), t.b[static_cast<size_t>(j)]) << t.method;
+      }
+    }
+    EXPECT_EQ(find_tableau(t.id), &t);
+  }
+}

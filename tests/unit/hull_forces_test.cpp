@@ -1,0 +1,114 @@
+// Forces: long-wave limit, symmetry, signs of rudder and manoeuvring terms, the breakdown.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shipsim/config.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/manoeuvring.hpp"
+
+using namespace shipsim;
+using namespace shipsim::hull;
+
+namespace {
+Config box_config(std::vector<std::string> extra = {}) {
+  std::vector<std::string> sets = {"ship.hull=box:L=40,B=8,D=4,T=2,KG=2.5", "wave.type=none"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return Config::load("", sets);
+}
+StateVector at_rest(const HullModel& m, double u = 0) {
+  StateVector y = StateVector::Zero();
+  y(idx::z) = m.properties().equilibrium_z;
+  y(idx::theta) = m.properties().equilibrium_theta;
+  y(idx::u) = u;
+  return y;
+}
+}  // namespace
+
+TEST(HullForces, LongWaveHeaveForceTendsToRhoGAwZeta) {
+  HullModel m(box_config());
+  const Vector6 calm = m.force(0, at_rest(m));
+  const double a = 0.1;
+  m.set_wave_field(wave::regular_wave(2 * a, std::sqrt(2 * kPi * 5000.0 / wave::kGravity), 0.0,
+                                      0.0, 0.0, 0.0, 0.0, 0.0));  // 5 km long, crest at the ship
+  const Vector6 crest = m.force(0, at_rest(m));
+  // Wall-sided box: only the bottom, 2 m below the calm level, feels the wave, with the Smith
+  // factor exp(-k d) at its depth below the crest, d = T + a; L = 40 m is 1/125 of the wave length.
+  const double k = 2 * kPi / 5000.0;
+  const double expected =
+      -wave::kWaterDensity * wave::kGravity * 320.0 * a * std::exp(-k * (2.0 + a));  // up is -z
+  EXPECT_NEAR((crest(2) - calm(2)) / expected, 1.0, 2e-4);
+}
+
+TEST(HullForces, SymmetricInputsGiveNoRollOrYawMoment) {
+  HullModel m(box_config({"initial.speed_mps=3"}));
+  m.set_wave_field(wave::regular_wave(2.0, 6.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));  // head/following
+  for (double t : {0.0, 1.0, 2.5}) {
+    const Vector6 f = m.force(t, at_rest(m, 3.0));
+    EXPECT_NEAR(f(1), 0.0, 1e-9 * std::abs(f(2)));
+    EXPECT_NEAR(f(3), 0.0, 1e-9 * std::abs(f(2)));
+    EXPECT_NEAR(f(5), 0.0, 1e-9 * std::abs(f(2)));
+  }
+}
+
+TEST(HullForces, CalmWaterAtServiceSpeedIsInEquilibrium) {
+  HullModel m(box_config({"initial.speed_mps=4"}));
+  const Vector6 f = m.force(0, at_rest(m, 4.0));
+  EXPECT_LT(f.head<3>().norm(), 1e-6 * m.properties().mass);
+  EXPECT_LT(f.tail<3>().norm(), 1e-6 * m.properties().mass);
+}
+
+TEST(HullForces, BreakdownSumsToTotal) {
+  const Config c = Config::load(std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini", {});
+  HullModel m(c);
+  m.set_wave_field(wave::from_config(c));
+  StateVector y = at_rest(m, 3.0);
+  y(idx::phi) = 0.2;
+  y(idx::v) = 0.3;
+  y(idx::r) = 0.05;
+  y(idx::delta) = 0.1;
+  Breakdown b;
+  const Vector6 f = m.force(12.3, y, &b);
+  Vector6 sum = Vector6::Zero();
+  for (const auto& t : b) sum += t;
+  EXPECT_LT((sum - f).norm(), 1e-9 * f.norm());
+}
+
+TEST(Rudder, PositiveAngleTurnsToStarboard) {
+  Rudder r{3.5, 2.0, -17.0, 1.3};
+  Vector6 nu = Vector6::Zero();
+  nu(0) = 3.0;
+  const Vector6 f = rudder_force(r, nu, deg2rad(10), 1025.0);
+  EXPECT_LT(f(1), 0.0);  // the stern is pushed to port
+  EXPECT_GT(f(5), 0.0);  // yaw to starboard
+  EXPECT_LT(f(0), 0.0);  // drag
+  const Vector6 g = rudder_force(r, nu, deg2rad(-10), 1025.0);
+  EXPECT_NEAR(g(5), -f(5), 1e-9);
+  // Fujii: F_N = 0.5 rho A U^2 f_alpha sin(alpha), f_alpha = 6.13 L / (L + 2.25).
+  const double ar = 4.0 / 3.5, fa = 6.13 * ar / (ar + 2.25);
+  const double FN = 0.5 * 1025.0 * 3.5 * 9.0 * fa * std::sin(deg2rad(10));
+  EXPECT_NEAR(f(1), -FN * std::cos(deg2rad(10)), 1e-9 * FN);
+}
+
+TEST(Manoeuvring, ClarkeDerivativesForTheS175MatchTheReference) {
+  // ship_physics.md 3.4: L 175, B 25.4, T 9.5, Cb 0.57.
+  const ClarkeDerivatives d = clarke_derivatives(175, 25.4, 9.5, 0.57);
+  EXPECT_NEAR(d.yvdot, -1.0521e-2, 1e-6);
+  EXPECT_NEAR(d.yrdot, -6.819e-4, 1e-7);
+  EXPECT_NEAR(d.nvdot, -4.632e-4, 1e-7);
+  EXPECT_NEAR(d.nrdot, -5.679e-4, 1e-7);
+  EXPECT_NEAR(d.yv, -1.4902e-2, 1e-6);
+  EXPECT_NEAR(d.yr, 3.653e-3, 1e-6);
+  EXPECT_NEAR(d.nv, -5.835e-3, 1e-6);
+  EXPECT_NEAR(d.nr, -2.527e-3, 1e-6);
+}
+
+TEST(Manoeuvring, CrossFlowDragOpposesDrift) {
+  const CrossFlow cf = make_cross_flow({-10, 0, 10}, {2, 2, 2}, 0.8);
+  const Vector6 f = cross_flow_force(cf, 1.0, 0.0, 1025.0);
+  EXPECT_LT(f(1), 0.0);
+  EXPECT_NEAR(f(5), 0.0, 1e-9);
+  EXPECT_NEAR(f(1), -0.5 * 1025.0 * 0.8 * 2 * 20, 1e-9);  // total lateral area T L
+  const Vector6 g = cross_flow_force(cf, 0.0, 0.1, 1025.0);
+  EXPECT_LT(g(5), 0.0);  // yaw damping
+}
