@@ -1,3 +1,13 @@
 # The bare LCM round trip: the floor every cross-process force call stands on.
 add_executable(shipsim-lcm-rtt lcm_rtt/lcm_rtt.cpp)
 target_link_libraries(shipsim-lcm-rtt PRIVATE shipsim_lcm shipsim_warnings)
+
+# Force evaluation cost against sections and wave components (bench/force_bench.sh).
+add_executable(shipsim-force-bench force_bench.cpp)
+target_link_libraries(shipsim-force-bench PRIVATE shipsim_hull shipsim_warnings)
+target_compile_definitions(shipsim-force-bench PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Work-precision of the adaptive methods and explicit steppers against SUNDIALS, timed in process
+# (bench/work_precision.sh writes docs/results/work_precision.md).
+add_executable(shipsim-work-precision work_precision.cpp)
+target_link_libraries(shipsim-work-precision PRIVATE shipsim_integrator shipsim_hull shipsim_warnings)

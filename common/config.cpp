@@ -87,15 +87,16 @@ std::vector<KeySpec> build_schema() {
       {"scenario.name", "default", "short name of the scenario", non_empty_text()},
       {"scenario.description", "", "one line describing the case", any_text()},
 
-      {"wave.type", "regular", "sea model: regular (Airy) or none (calm water)",
-       one_of({"regular", "none"})},
+      {"wave.type", "regular",
+       "sea model: regular (Airy), none (calm water) or irregular (a spectrum, wave.spectrum)",
+       one_of({"regular", "none", "irregular"})},
       {"wave.height_m", "1.0", "regular wave height, crest to trough [m]", non_negative()},
       {"wave.period_s", "6.0", "regular wave period [s] (ignored when wave.length_m is set)",
        positive()},
       {"wave.length_m", "", "regular wave length [m]; empty: from the period", optional_positive()},
       {"wave.relative_heading_deg", "90",
-       "wave direction relative to the initial heading: 0 following, 90 beam (toward starboard), "
-       "180 head [deg]",
+       "wave direction (an irregular sea's mean direction) relative to the initial heading: "
+       "0 following, 90 beam (toward starboard), 180 head [deg]",
        number_in(-360, 360, false, false)},
       {"wave.phase_deg", "0", "phase of the regular wave at t = 0 at the origin [deg]",
        any_number()},
@@ -104,6 +105,54 @@ std::vector<KeySpec> build_schema() {
       {"wave.current_speed_mps", "0", "uniform current speed [m/s]", non_negative()},
       {"wave.current_direction_deg", "0",
        "direction the current flows toward, from north, clockwise [deg]", any_number()},
+      // Irregular seas (wave_model/shipsim/realisation.hpp; ship_physics.md 3.8).
+      {"wave.spectrum", "ittc",
+       "irregular sea spectrum: ittc (Bretschneider, from hs_m and tp_s), jonswap (hs_m, tp_s, "
+       "gamma) or pierson-moskowitz (fully developed, from hs_m or wind_speed_mps)",
+       one_of({"ittc", "jonswap", "pierson-moskowitz"})},
+      {"wave.hs_m", "2.0", "irregular: significant wave height Hs = 4 sqrt(m0) [m]", positive()},
+      {"wave.tp_s", "8.0",
+       "irregular: peak period Tp [s] (ittc, jonswap; pierson-moskowitz derives it)", positive()},
+      {"wave.gamma", "",
+       "jonswap peak enhancement factor [-]; empty: the DNV rule from Tp/sqrt(Hs) (5 up to 3.6, "
+       "exp(5.75 - 1.15 k) up to 5, then 1)",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : number_in(1, 7, false, false)(v);
+         return e.empty() ? e
+                          : e + " (where the DNV normalisation holds), or empty for the DNV rule";
+       }},
+      {"wave.wind_speed_mps", "",
+       "pierson-moskowitz: wind speed 19.5 m above the sea [m/s]; empty: the spectrum follows "
+       "from hs_m",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : positive()(v);
+         return e.empty() ? e : e + ", or empty to use hs_m";
+       }},
+      {"wave.components", "100",
+       "irregular: number of wave components, each with its own frequency and direction",
+       integer_in(1, 1000)},
+      {"wave.discretisation", "equal-energy",
+       "irregular: equal-energy (bins of equal energy, a frequency drawn from the spectrum in "
+       "each) or random-in-bin (equal frequency bins, a random frequency in each)",
+       one_of({"equal-energy", "random-in-bin"})},
+      {"wave.omega_min_radps", "",
+       "irregular: lowest frequency of the discretised spectrum [rad/s]; empty: 0.5 omega_p",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : positive()(v);
+         return e.empty() ? e : e + ", or empty for 0.5 omega_p";
+       }},
+      {"wave.omega_max_radps", "",
+       "irregular: highest frequency of the discretised spectrum [rad/s]; empty: 4 omega_p",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : positive()(v);
+         return e.empty() ? e : e + ", or empty for 4 omega_p";
+       }},
+      {"wave.spreading_s", "",
+       "irregular: cos-2s directional spreading exponent s [-]; empty or 0: long-crested",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : number_in(0, 1000, false, false)(v);
+         return e.empty() ? e : e + ", or empty for a long-crested sea";
+       }},
 
       {"ship.hull", "../hulls/fishing_vessel.hull",
        "hull file (relative to the scenario file) or a built-in: box:L=..,B=..,D=.., "
@@ -172,6 +221,23 @@ std::vector<KeySpec> build_schema() {
       {"integrator.atol", "1e-8", "absolute tolerance (adaptive mode) [-]", positive()},
       {"integrator.mode", "fixed", "fixed step (as in the paper) or adaptive",
        one_of({"fixed", "adaptive"})},
+      {"integrator.iteration", "newton",
+       "stage equations of implicit methods: simplified newton, or functional iteration",
+       one_of({"newton", "functional"})},
+      {"integrator.max_iterations", "7",
+       "iterations per stage system before a step is retried smaller (fixed step: at least 50)",
+       integer_in(2, 1000)},
+      {"integrator.stiffness_detection", "on",
+       "the paper's two stiffness tests (eigenvalue, eqs. 43-44; second estimator, eqs. 39-42)",
+       one_of({"on", "off"})},
+      {"integrator.stiffness_threshold", "",
+       "h|lambda| above which the eigenvalue test flags a step; empty: the method's (4.0 for "
+       "higham-hall, as in the paper)",
+       optional_positive()},
+      {"integrator.stiffness_counting", "each-step",
+       "eigenvalue test: each-step (every flagged step, as in the paper's figures) or dopri "
+       "(15 hits without 6 clean steps between, Hairer's dopri5)",
+       one_of({"each-step", "dopri"})},
       {"integrator.output_dt", "0.1",
        "control and output interval: STATE, RUDDER_CMD and SOLVER_STATS at each multiple [s]",
        positive()},

@@ -1,8 +1,20 @@
 # shipsim_hull: geometry, hydrostatics, Froude-Krylov, radiation, manoeuvring, rudder (no LCM).
-add_library(shipsim_hull hull_geometry.cpp hull_mesh.cpp froude_krylov.cpp hydrostatics.cpp
-  strip_theory.cpp manoeuvring.cpp hull_model.cpp)
+add_library(shipsim_hull hull_geometry.cpp hull_mesh.cpp froude_krylov.cpp pressure_kernel.cpp
+  pressure_kernel_baseline.cpp hydrostatics.cpp strip_theory.cpp manoeuvring.cpp hull_model.cpp)
+# The pressure kernels once more for AVX2 and AVX-512, each in its own translation unit with its
+# -march; pressure_kernel.cpp calls one only on a CPU that has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(shipsim_hull PRIVATE pressure_kernel_v3.cpp pressure_kernel_v4.cpp)
+  set_source_files_properties(pressure_kernel_v3.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3")
+  set_source_files_properties(pressure_kernel_v4.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+  set_source_files_properties(pressure_kernel.cpp PROPERTIES COMPILE_DEFINITIONS SHIPSIM_KERNEL_X86)
+endif()
 target_include_directories(shipsim_hull PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_hull PUBLIC shipsim_common shipsim_wave PRIVATE shipsim_warnings)
 
 add_executable(shipsim-hull node/main.cpp)
 target_link_libraries(shipsim-hull PRIVATE shipsim_hull shipsim_lcm shipsim_warnings)
+
+# Hydrostatic particulars and GZ curves of a hull (docs: --help).
+add_executable(shipsim-hydrostatics tools/hydrostatics_main.cpp)
+target_link_libraries(shipsim-hydrostatics PRIVATE shipsim_hull shipsim_warnings)

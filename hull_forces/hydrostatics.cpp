@@ -1,6 +1,8 @@
 #include "shipsim/hydrostatics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -29,6 +31,29 @@ HullMesh mesh_about_g(const HullGeometry& g, const LoadingCondition& lc, double&
 }
 
 }  // namespace
+
+double draft_for_volume(const HullGeometry& g, double volume) {
+  const PressureIntegrator level(build_mesh(g));  // about (AP, centreline, baseline), z down
+  auto volume_at = [&](double draft) {
+    Pose pose;
+    pose.position = Eigen::Vector3d(0, 0, draft);
+    return level.calm_volume(pose).volume;
+  };
+  const double full = volume_at(g.depth);
+  if (!(volume > 0) || !(volume < full)) {
+    std::ostringstream m;
+    m << "expected a volume > 0 and below " << full << " m^3 (the hull at its depth " << g.depth
+      << " m)";
+    throw std::domain_error(m.str());
+  }
+  // The volume grows monotonically with the draft; bisection is exact enough and cannot fail.
+  double lo = 0, hi = g.depth;
+  while (hi - lo > 1e-12 * std::max(1.0, g.depth)) {
+    const double mid = 0.5 * (lo + hi);
+    (volume_at(mid) < volume ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 Hydrostatics::Hydrostatics(const HullGeometry& g, const LoadingCondition& lc)
     : geometry_(g), loading_(lc), integrator_(mesh_about_g(g, lc, mass_, cg_)) {}

@@ -1,9 +1,16 @@
 # shipsim_integrator: ODE interface, tableau registry, steppers, ship dynamics, the lock-step run
 # (no LCM).
-add_library(shipsim_integrator integrator.cpp butcher_tableaux.cpp explicit_rk.cpp methods.cpp
+add_library(shipsim_integrator integrator.cpp butcher_tableaux.cpp explicit_rk.cpp implicit_rk.cpp
+  jacobian.cpp rosenbrock.cpp order_conditions.cpp
+  sundials.cpp methods.cpp
   ship_dynamics.cpp simulation.cpp)
 target_include_directories(shipsim_integrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_integrator PUBLIC shipsim_common PRIVATE shipsim_warnings)
+# The standard ODE test problems (HIRES, VDPOL, OREGO, ..., a 1-DOF ship roll) and the SUNDIALS
+# wrappers (sundials.cpp; its headers stay private to that file).
+target_sources(shipsim_integrator PRIVATE test_problems.cpp)
+target_link_libraries(shipsim_integrator PRIVATE SUNDIALS::cvode SUNDIALS::arkode
+  SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
 # The process network's master clock.
 add_executable(shipsim-integrator node/main.cpp)
@@ -15,3 +22,7 @@ target_include_directories(shipsim-integrator PRIVATE node)
 target_include_directories(shipsim-run PRIVATE node)
 target_link_libraries(shipsim-run PRIVATE shipsim_integrator shipsim_hull shipsim_wave
   shipsim_autopilot shipsim_lcm shipsim_logger shipsim_warnings)
+
+# Integrates one standard test problem with one method and prints the end state and statistics.
+add_executable(shipsim-ode tools/ode_main.cpp)
+target_link_libraries(shipsim-ode PRIVATE shipsim_integrator shipsim_warnings)

@@ -37,11 +37,7 @@ bool ExplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, V
     if (i == tab_.stiff_stage_j) {
       // Both stages at t + h: |lambda| ~ |f(Y_j) - f(Y_i)| / |Y_j - Y_i| (a power-method step).
       const double den = (Y_ - Y_stiff_).norm();
-      if (den > 0) {
-        const double hl = h * (K_.col(i) - K_.col(tab_.stiff_stage_i)).norm() / den;
-        stats_.last_h_lambda = hl;
-        stats_.max_h_lambda = std::max(stats_.max_h_lambda, hl);
-      }
+      if (den > 0) report_h_lambda(h * (K_.col(i) - K_.col(tab_.stiff_stage_i)).norm() / den);
     }
   }
   y_new = y;
@@ -55,8 +51,29 @@ bool ExplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, V
       const double e = tab_.b[static_cast<size_t>(i)] - tab_.b_hat[static_cast<size_t>(i)];
       if (e != 0.0) err.noalias() += (h * e) * K_.col(i);
     }
+    // Second error estimate h sum d_i k_i (paper eq. 40), in the same weighted norm.
+    Y_.setZero();
+    for (int i = 0; i < s; ++i) {
+      const double d = tab_.d2[static_cast<size_t>(i)];
+      if (d != 0.0) Y_.noalias() += (h * d) * K_.col(i);
+    }
+    report_beta(error_norm(Y_, y, y_new), error_norm(err, y, y_new));
   }
   return true;
+}
+
+}  // namespace shipsim::ode
+
+#include "shipsim/method_registry.hpp"
+
+namespace shipsim::ode {
+
+void register_explicit_methods(std::vector<MethodEntry>& out) {
+  for (const char* name : {"rk4", "merson", "higham-hall", "dopri5"}) {
+    const ButcherTableau* t = find_tableau(name);
+    out.push_back({name, t->id + ": " + t->source,
+                   [t] { return std::make_unique<ExplicitRungeKutta>(*t); }});
+  }
 }
 
 }  // namespace shipsim::ode

@@ -8,6 +8,9 @@ namespace shipsim::ode {
 
 void Integrator::set_fixed_step(double h) {
   if (!(h > 0)) throw std::invalid_argument("step size must be > 0");
+  if (!supports_fixed_step()) {
+    throw std::invalid_argument(name() + " chooses its own steps: it runs in adaptive mode only");
+  }
   fixed_ = true;
   h_ = h;
 }
@@ -32,8 +35,65 @@ void Integrator::initialize(Problem& p, double t0, const Vec& y0) {
   err_.setZero(n);
   err_old_ = 1e-4;
   stats_ = Statistics{};
+  eigen_hits_ = eigen_clean_ = beta_run_ = 0;
+  step_h_lambda_ = step_beta_ = -1;
   do_initialize(n);
   do_reset_history();
+  do_start(t0, y0);
+}
+
+void Integrator::accept_step(double t, const Vec& y, double h) {
+  y_prev_ = y_;
+  t_prev_ = t_;
+  y_ = y;
+  t_ = t;
+  ++stats_.steps;
+  stats_.last_h = h;
+  apply_stiffness_tests(t);
+}
+
+void Integrator::apply_stiffness_tests(double t) {
+  const double hl = step_h_lambda_, beta = step_beta_;
+  step_h_lambda_ = step_beta_ = -1;
+  stats_.last_beta_ratio = beta;
+  if (hl >= 0) {
+    stats_.last_h_lambda = hl;
+    stats_.max_h_lambda = std::max(stats_.max_h_lambda, hl);
+  }
+  if (!options_.stiffness_detection) return;
+  // (a) eigenvalue test.
+  if (hl >= 0) {
+    const bool hit = hl > stiffness_threshold();
+    if (hit) ++stats_.stiff_eigen_steps;
+    bool detected = false;
+    if (options_.dopri_counting) {
+      // dopri5.f: 15 hits declare stiffness; 6 clean tests in a row reset the count.
+      if (hit) {
+        eigen_clean_ = 0;
+        detected = ++eigen_hits_ >= 15;
+      } else if (++eigen_clean_ >= 6) {
+        eigen_hits_ = 0;
+      }
+    } else {
+      detected = hit;  // the paper's figures flag every such step
+    }
+    if (detected && !stats_.stiff_eigen_detected) {
+      stats_.stiff_eigen_detected = true;
+      stats_.stiff_eigen_first_t = t;
+    }
+  }
+  // (b) second error estimator: |err2| < |err1| beta times in succession.
+  if (beta >= 0) {
+    if (beta < 1.0) {
+      ++stats_.stiff_beta_steps;
+      if (++beta_run_ >= options_.beta_successes && !stats_.stiff_beta_detected) {
+        stats_.stiff_beta_detected = true;
+        stats_.stiff_beta_first_t = t;
+      }
+    } else {
+      beta_run_ = 0;
+    }
+  }
 }
 
 void Integrator::reset_history() {
@@ -72,11 +132,14 @@ bool Integrator::take_fixed_step(double t, double h) {
     throw IntegrationError("the step failed to converge" + at_time(name(), t, h));
   }
   if (!finite(y_new_)) throw IntegrationError("the state became non-finite" + at_time(name(), t, h));
-  if (supports_error_estimation()) stats_.last_error_norm = error_norm(err_, y_, y_new_);
+  if (supports_error_estimation() && step_error_valid_) {
+    stats_.last_error_norm = error_norm(err_, y_, y_new_);
+  }
+  step_error_valid_ = true;
   return true;
 }
 
-bool Integrator::advance_to(double t_out, const StopCondition& stop) {
+bool Integrator::do_advance(double t_out, const StopCondition& stop) {
   if (!problem_) throw std::logic_error("advance_to before initialize");
   if (fixed_) {
     const double steps = (t_out - t0_) / h_;
@@ -95,6 +158,7 @@ bool Integrator::advance_to(double t_out, const StopCondition& stop) {
       t_ = t0_ + static_cast<double>(n_) * h_;  // never accumulated
       ++stats_.steps;
       stats_.last_h = h_;
+      apply_stiffness_tests(t_);
       if (stop && stop(t_, y_)) return false;
     }
     return true;
@@ -119,6 +183,7 @@ bool Integrator::advance_to(double t_out, const StopCondition& stop) {
       ++stats_.steps;
       stats_.last_h = h;
       stats_.last_error_norm = err;
+      apply_stiffness_tests(t_);
       const double fac = safety * std::pow(std::max(err, 1e-10), -alpha) * std::pow(err_old_, beta);
       err_old_ = std::max(err, 1e-4);
       const double h_next = h * std::clamp(fac, 0.2, 10.0);

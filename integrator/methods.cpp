@@ -1,17 +1,38 @@
-#include "shipsim/explicit_rk.hpp"
-#include "shipsim/integrator.hpp"
+#include "shipsim/method_registry.hpp"
 
 namespace shipsim::ode {
+namespace {
 
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {"rk4", "merson", "higham-hall", "dopri5"};
-  return names;
+struct Registry {
+  std::vector<MethodEntry> methods;
+  std::vector<MethodPrefix> prefixes;
+  std::vector<std::string> names;
+  Registry() {
+    register_explicit_methods(methods);
+    register_implicit_methods(methods);
+    register_rosenbrock_methods(methods);
+    register_sundials_methods(methods, prefixes);
+    for (const auto& m : methods) names.push_back(m.name);
+  }
+};
+
+const Registry& registry() {
+  static const Registry r;
+  return r;
 }
 
+}  // namespace
+
+const std::vector<MethodEntry>& method_registry() { return registry().methods; }
+const std::vector<MethodPrefix>& method_prefixes() { return registry().prefixes; }
+const std::vector<std::string>& method_names() { return registry().names; }
+
 std::unique_ptr<Integrator> make_integrator(const std::string& name) {
-  const ButcherTableau* t = find_tableau(name);
-  if (t && t->explicit_method() && t->method == name) {
-    return std::make_unique<ExplicitRungeKutta>(*t);
+  for (const auto& m : registry().methods) {
+    if (m.name == name) return m.make();
+  }
+  for (const auto& p : registry().prefixes) {
+    if (name.rfind(p.prefix, 0) == 0) return p.make(name.substr(p.prefix.size()));
   }
   return nullptr;
 }

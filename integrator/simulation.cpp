@@ -1,5 +1,7 @@
 #include "shipsim/simulation.hpp"
 
+#include "shipsim/method_registry.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,11 +27,22 @@ RunSettings RunSettings::from_config(const Config& c) {
   s.t_end = c.number("integrator.t_end");
   s.output_dt = c.number("integrator.output_dt");
   s.capsize_roll = deg2rad(c.number("run.capsize_roll_deg"));
+  s.solver.iteration = c.str("integrator.iteration") == "functional"
+                           ? ode::SolverOptions::Iteration::kFunctional
+                           : ode::SolverOptions::Iteration::kNewton;
+  s.solver.max_iterations = static_cast<int>(c.integer("integrator.max_iterations"));
+  s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
+  s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
+  s.solver.dopri_counting = c.str("integrator.stiffness_counting") == "dopri";
   auto integ = ode::make_integrator(s.method);
   if (!integ) {
     std::string names;
     for (const auto& n : ode::method_names()) names += (names.empty() ? "" : ", ") + n;
+    for (const auto& p : ode::method_prefixes()) names += ", " + p.prefix + "<TABLE>";
     c.fail("integrator.method", "unknown method (allowed: " + names + ")");
+  }
+  if (s.fixed && !integ->supports_fixed_step()) {
+    c.fail("integrator.mode", "method " + s.method + " chooses its own steps: use mode = adaptive");
   }
   if (!s.fixed && !integ->supports_error_estimation()) {
     c.fail("integrator.mode", "method " + s.method +
@@ -63,6 +76,7 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
   RunResult result;
   ShipDynamics dynamics(props, forces);
   auto integ = ode::make_integrator(s.method);
+  integ->set_options(s.solver);
   if (s.fixed) {
     integ->set_fixed_step(s.h);
     integ->set_tolerances(s.rtol, s.atol);
@@ -75,6 +89,7 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
   recorder.run_info(s, config);
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
+  std::int64_t eigen_steps = 0, beta_steps = 0;
   auto last_wall = wall0;
   StateSample sample;
   sample.y = y0;
@@ -111,6 +126,11 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       st.force_calls = forces.calls();
       st.wall_step_s = std::chrono::duration<double>(now - last_wall).count();
       st.wall_total_s = std::chrono::duration<double>(now - wall0).count();
+      // Each test's flag for this interval: did any of its steps count as stiff?
+      st.stiff_eigen = integ->stats().stiff_eigen_steps > eigen_steps;
+      st.stiff_beta = integ->stats().stiff_beta_steps > beta_steps;
+      eigen_steps = integ->stats().stiff_eigen_steps;
+      beta_steps = integ->stats().stiff_beta_steps;
       last_wall = now;
       recorder.stats(st);
       if (!reached) {

@@ -176,6 +176,24 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("force_round_trips").value(s.force_round_trips);
   j.key("f_evals").value(s.last_stats ? s.last_stats->f_evals : 0);
   j.key("steps").value(s.last_stats ? s.last_stats->steps : 0);
+  j.key("rejected_steps").value(s.last_stats ? s.last_stats->rejected_steps : 0);
+  j.key("newton_iterations").value(s.last_stats ? s.last_stats->newton_iterations : 0);
+  j.key("mean_convergence_rate");
+  if (s.last_stats && s.last_stats->mean_convergence_rate >= 0) {
+    j.value(s.last_stats->mean_convergence_rate);
+  } else {
+    j.null();
+  }
+  auto first = [&](double t) { if (t >= 0) j.value(t); else j.null(); };
+  j.key("stiffness").begin_object();
+  j.key("eigen_steps").value(s.last_stats ? s.last_stats->stiff_eigen_steps : 0);
+  j.key("eigen_first_t_s");
+  first(s.last_stats ? s.last_stats->stiff_eigen_first_t_s : -1.0);
+  j.key("beta_steps").value(s.last_stats ? s.last_stats->stiff_beta_steps : 0);
+  j.key("beta_first_t_s");
+  first(s.last_stats ? s.last_stats->stiff_beta_first_t_s : -1.0);
+  j.key("max_h_lambda").value(s.last_stats ? s.last_stats->max_h_lambda : 0.0);
+  j.end_object();
   j.key("messages").begin_object();
   for (const auto& [ch, n] : s.messages) j.key(ch).value(n);
   j.end_object();
@@ -215,6 +233,23 @@ void write_text(const Summary& s, std::ostream& out) {
   }
   if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
   out << "force calls " << s.force_round_trips << "\n";
+  if (s.last_stats) {
+    const auto& st = *s.last_stats;
+    std::snprintf(buf, sizeof buf,
+                  "solver      %lld steps, %lld rejected, %lld f-evals, %lld Newton iterations\n",
+                  static_cast<long long>(st.steps), static_cast<long long>(st.rejected_steps),
+                  static_cast<long long>(st.f_evals), static_cast<long long>(st.newton_iterations));
+    out << buf;
+    std::snprintf(buf, sizeof buf,
+                  "stiffness   eigenvalue test %lld steps (first %s), beta test %lld steps (first %s), "
+                  "max h|lambda| %.3g\n",
+                  static_cast<long long>(st.stiff_eigen_steps),
+                  st.stiff_eigen_first_t_s >= 0 ? std::to_string(st.stiff_eigen_first_t_s).c_str() : "never",
+                  static_cast<long long>(st.stiff_beta_steps),
+                  st.stiff_beta_first_t_s >= 0 ? std::to_string(st.stiff_beta_first_t_s).c_str() : "never",
+                  st.max_h_lambda);
+    out << buf;
+  }
   out << "messages    (channel: count, seq gaps)\n";
   for (const auto& [ch, n] : s.messages) {
     out << "  " << ch << ": " << n << ", " << s.seq_gaps.at(ch) << "\n";

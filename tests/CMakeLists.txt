@@ -6,19 +6,22 @@ function(shipsim_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main shipsim_warnings)
   target_compile_definitions(${name} PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 shipsim_unit_test(common_test unit/config_test.cpp unit/frames_test.cpp)
 target_link_libraries(common_test PRIVATE shipsim_common)
 
-shipsim_unit_test(wave_test unit/wave_test.cpp)
+shipsim_unit_test(wave_test unit/wave_test.cpp unit/wave_spectra_test.cpp)
 target_link_libraries(wave_test PRIVATE shipsim_wave shipsim_lcmtypes)
 
 shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp unit/hull_forces_test.cpp)
 target_link_libraries(hull_test PRIVATE shipsim_hull)
 
-shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp)
+shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
+  support/allocation_counter.cpp
+  unit/order_conditions_test.cpp unit/stiffness_test.cpp)
 target_link_libraries(integrator_test PRIVATE shipsim_integrator)
 
 shipsim_unit_test(ship_test unit/sign_conventions_test.cpp)
@@ -29,9 +32,12 @@ target_include_directories(ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/ru
 find_program(UNSHARE unshare REQUIRED)
 function(shipsim_net_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/${script})
+  # One process network at a time: with three or more on two cores, lcm-logger 1.3.1 (a 31-message
+  # queue that drops the newest) loses messages even at real-time priority; the summary reports
+  # such losses as seq gaps, but these tests compare whole logs.
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
-    TIMEOUT 300)
+    TIMEOUT 300 RUN_SERIAL TRUE)
 endfunction()
 shipsim_net_test(launch_default launch_default.sh)
 shipsim_net_test(run_matches_launch run_matches_launch.sh)
@@ -42,3 +48,29 @@ shipsim_net_test(bad_input bad_input.sh)
 # docs/SCENARIO_KEYS.md is generated from the schema; it must match the programs.
 add_test(NAME scenario_keys_doc_is_current
   COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/generate-key-reference ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md && diff -u ${PROJECT_SOURCE_DIR}/docs/SCENARIO_KEYS.md ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md")
+
+# The fast pressure integration against its reference kernel (and no allocation inside it).
+shipsim_unit_test(hull_kernel_test unit/pressure_kernel_test.cpp support/allocation_counter.cpp)
+target_link_libraries(hull_kernel_test PRIVATE shipsim_hull)
+
+# SUNDIALS wrappers against references, the standard test problems, the shipsim-ode tool.
+shipsim_unit_test(sundials_test unit/sundials_test.cpp unit/test_problems_test.cpp
+  unit/ode_tool_test.cpp)
+target_link_libraries(sundials_test PRIVATE shipsim_integrator)
+target_compile_definitions(sundials_test PRIVATE SHIPSIM_ODE_TOOL="$<TARGET_FILE:shipsim-ode>")
+add_dependencies(sundials_test shipsim-ode)
+
+# The same agreement with the AVX2 and the SSE2 kernels (ignored where the CPU lacks them).
+add_test(NAME hull_kernel_test_x86_64_v3 COMMAND hull_kernel_test)
+add_test(NAME hull_kernel_test_x86_64 COMMAND hull_kernel_test)
+set_tests_properties(hull_kernel_test_x86_64_v3 PROPERTIES ENVIRONMENT SHIPSIM_KERNEL_ISA=x86-64-v3)
+set_tests_properties(hull_kernel_test_x86_64 PROPERTIES ENVIRONMENT SHIPSIM_KERNEL_ISA=x86-64)
+# shipsim-hydrostatics against the box-barge and Wigley closed forms; its errors.
+shipsim_unit_test(hydrostatics_tool_test unit/hydrostatics_tool_test.cpp)
+target_link_libraries(hydrostatics_tool_test PRIVATE shipsim_common)
+target_compile_definitions(hydrostatics_tool_test PRIVATE
+  SHIPSIM_HYDROSTATICS_TOOL="$<TARGET_FILE:shipsim-hydrostatics>")
+add_dependencies(hydrostatics_tool_test shipsim-hydrostatics)
+# The force benchmark runs (docs/results/forces.md comes from bench/force_bench.sh).
+add_test(NAME force_bench_runs COMMAND shipsim-force-bench --stations 11 --components 1,3
+  --repeats 1 --rep-ms 1 --json)

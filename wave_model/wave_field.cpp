@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "shipsim/realisation.hpp"
+
 namespace shipsim::wave {
 
 double WaveField::ramp(double t) const {
@@ -66,14 +68,17 @@ WaveField from_config(const Config& c) {
     f.description = "calm water";
     return f;
   }
+  if (c.str("wave.type") == "irregular") return realise(irregular_sea_from_config(c));
   double period = c.number("wave.period_s");
   if (auto len = c.optional_number("wave.length_m")) {
     period = 2.0 * kPi / omega_from_wavenumber(2.0 * kPi / *len, depth);
   }
-  const double direction =
-      deg2rad(c.number("initial.heading_deg") + c.number("wave.relative_heading_deg"));
-  return regular_wave(c.number("wave.height_m"), period, direction,
+  return regular_wave(c.number("wave.height_m"), period, direction_from_config(c),
                       deg2rad(c.number("wave.phase_deg")), depth, current, current_dir, ramp);
+}
+
+double direction_from_config(const Config& c) {
+  return deg2rad(c.number("initial.heading_deg") + c.number("wave.relative_heading_deg"));
 }
 
 namespace {

@@ -6,6 +6,7 @@
 // continuous through deck-edge immersion and bilge emergence, at any heel.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,14 +38,31 @@ struct CalmVolume {
 class PressureIntegrator {
  public:
   explicit PressureIntegrator(const HullMesh& mesh);
-  // Integrates at time t for the given pose in the sea `field`. No allocation.
+  PressureIntegrator(const PressureIntegrator& other);
+  PressureIntegrator& operator=(const PressureIntegrator& other);
+  PressureIntegrator(PressureIntegrator&&) noexcept;
+  PressureIntegrator& operator=(PressureIntegrator&&) noexcept;
+  ~PressureIntegrator();
+
+  // Integrates at time t for the given pose in the sea `field`. No allocation. The vertex pass is
+  // vectorised (pressure_kernel.hpp) and the triangles the surface does not cut are summed through
+  // per-vertex weights, so only the cut ones are clipped (also vectorised, 8 at a time).
   void integrate(const wave::WaveField& field, double t, const Pose& pose, PressureForce& out);
+  // The same integral evaluated straightforwardly (libm cos/exp at every vertex, every triangle
+  // clipped in turn): the reference the fast path is tested and benchmarked against.
+  void integrate_reference(const wave::WaveField& field, double t, const Pose& pose,
+                           PressureForce& out);
   CalmVolume calm_volume(const Pose& pose) const;
   const HullMesh& mesh() const { return mesh_; }
+  // The instruction set the vertex pass runs with on this CPU (for benchmark reports).
+  static const char* kernel_instruction_set();
 
  private:
+  struct Kernel;  // vertex data in kernel order, weights and scratch (froude_krylov.cpp)
+
   HullMesh mesh_;
-  std::vector<double> depth_;      // depth below the local surface at each vertex [m]
+  std::unique_ptr<Kernel> kernel_;
+  std::vector<double> depth_;      // reference path: depth below the local surface [m]
   std::vector<double> p_static_;   // rho g z_down [Pa]
   std::vector<double> p_total_;    // static + incident dynamic [Pa]
 };

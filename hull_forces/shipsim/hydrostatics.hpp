@@ -29,6 +29,11 @@ struct Particulars {
   double lcb_m = 0;  // forward of AP
 };
 
+// The level-keel draft [m above the base] at which hull `g` displaces `volume` [m^3] (bisection on
+// the exact volume of the faceted hull, to 1e-12 m). Throws std::domain_error saying what is
+// allowed unless 0 < volume < the volume at the depth.
+double draft_for_volume(const HullGeometry& g, double volume);
+
 class Hydrostatics {
  public:
   // Builds the mesh about G for the loading condition (mass from the level-keel displacement).

@@ -74,6 +74,11 @@ class MessageRecorder final : public Recorder {
     m.h_lambda = st.last_h_lambda;
     m.stiff_eigen = s.stiff_eigen;
     m.stiff_beta = s.stiff_beta;
+    m.stiff_eigen_steps = st.stiff_eigen_steps;
+    m.stiff_beta_steps = st.stiff_beta_steps;
+    m.stiff_eigen_first_t_s = st.stiff_eigen_detected ? st.stiff_eigen_first_t : -1.0;
+    m.stiff_beta_first_t_s = st.stiff_beta_detected ? st.stiff_beta_first_t : -1.0;
+    m.max_h_lambda = st.max_h_lambda;
     m.wall_step_s = s.wall_step_s;
     m.wall_total_s = s.wall_total_s;
     emit(channel::kSolverStats, m);

@@ -15,6 +15,7 @@ class ExplicitRungeKutta final : public Integrator {
   std::string name() const override { return tab_.method; }
   int order() const override { return tab_.order; }
   int error_order() const override { return tab_.embedded_order; }
+  double default_stiffness_threshold() const override { return tab_.stiffness_threshold; }
 
  protected:
   bool do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) override;

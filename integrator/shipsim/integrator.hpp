@@ -35,13 +35,33 @@ struct Statistics {
   double last_error_norm = -1;      // weighted RMS norm of the last error estimate
   double last_h_lambda = -1;        // last dominant-eigenvalue estimate h|lambda| (eq. 43)
   double max_h_lambda = 0;
-  std::int64_t stiff_eigen_steps = 0;  // steps with h|lambda| beyond the stability boundary
+  // Stiffness test (a), paper eqs. 43-44: steps with h|lambda| beyond the threshold; "detected" per
+  // the counting rule (every flagged step, or DOPRI5's 15 hits without 6 clean steps between).
+  std::int64_t stiff_eigen_steps = 0;
+  bool stiff_eigen_detected = false;
   double stiff_eigen_first_t = std::numeric_limits<double>::quiet_NaN();
+  // Stiffness test (b), paper eqs. 39-42: the second error estimate below the first; detected after
+  // 15 successes in succession.
+  std::int64_t stiff_beta_steps = 0;
+  bool stiff_beta_detected = false;
+  double stiff_beta_first_t = std::numeric_limits<double>::quiet_NaN();
+  double last_beta_ratio = -1;  // |err2| / |err1| of the last step, -1 if not applicable
 
   double mean_convergence_rate() const {
     return convergence_rate_count ? convergence_rate_sum / static_cast<double>(convergence_rate_count)
                                   : -1.0;
   }
+};
+
+// Options every integrator understands (the [integrator] keys of a scenario).
+struct SolverOptions {
+  enum class Iteration { kNewton, kFunctional };
+  Iteration iteration = Iteration::kNewton;  // implicit stages
+  int max_iterations = 7;                    // per stage system and step
+  bool stiffness_detection = true;
+  double stiffness_threshold = 0;            // h|lambda| bound; 0: the method's default
+  bool dopri_counting = false;               // 15 hits / 6 resets instead of every flagged step
+  int beta_successes = 15;                   // paper: beta = 15
 };
 
 class Integrator {
@@ -52,11 +72,22 @@ class Integrator {
   // Order of the embedded (lower-order) solution the estimate uses; 0 if there is no estimate.
   virtual int error_order() const { return 0; }
   bool supports_error_estimation() const { return error_order() > 0; }
+  // Methods that choose their own steps (CVODE) cannot run on a fixed grid.
+  virtual bool supports_fixed_step() const { return true; }
 
   void set_fixed_step(double h);
   void set_adaptive(double rtol, double atol, double h0);
   // Tolerances used to weight the reported error norm (also in fixed-step mode).
   void set_tolerances(double rtol, double atol) { rtol_ = rtol; atol_ = atol; }
+  void set_options(const SolverOptions& o) { options_ = o; }
+  const SolverOptions& options() const { return options_; }
+  // h|lambda| above which a step counts as stiff for test (a): the paper's 4.0 for the SC pair,
+  // 3.25 for DOPRI5 (Hairer), the real stability boundary's analogue for the others.
+  virtual double default_stiffness_threshold() const { return 4.0; }
+  double stiffness_threshold() const {
+    return options_.stiffness_threshold > 0 ? options_.stiffness_threshold
+                                            : default_stiffness_threshold();
+  }
   bool fixed_step() const { return fixed_; }
 
   void initialize(Problem& p, double t0, const Vec& y0);
@@ -64,7 +95,7 @@ class Integrator {
   // every accepted step; when it returns true the integrator stays at that step and advance_to
   // returns false (the previous step is kept in previous_time()/previous_state()).
   using StopCondition = std::function<bool(double t, const Vec& y)>;
-  bool advance_to(double t_out, const StopCondition& stop = nullptr);
+  bool advance_to(double t_out, const StopCondition& stop = nullptr) { return do_advance(t_out, stop); }
   // The right-hand side changed discontinuously (a new rudder command): drop the FSAL stage and
   // the controller's memory.
   void reset_history();
@@ -83,6 +114,23 @@ class Integrator {
   virtual void do_initialize(int /*n*/) {}
   virtual void do_accept() {}
   virtual void do_reset_history() {}
+  // The driver: our fixed-step and adaptive loops around do_step(). Integrators that drive
+  // their own steps (SUNDIALS) override it and report each internal step with accept_step().
+  virtual bool do_advance(double t_out, const StopCondition& stop);
+  // Called by initialize() after the state is set (allocate solver memory here).
+  virtual void do_start(double /*t0*/, const Vec& /*y0*/) {}
+  // Records an accepted step to (t, y) made by an overriding do_advance().
+  void accept_step(double t, const Vec& y, double h);
+  // Steppers report this step's stiffness indicators (NaN/negative: not available) before
+  // returning from do_step(); the driver applies the tests when the step is accepted.
+  void report_h_lambda(double hl) { step_h_lambda_ = hl; }
+  // A step that computed no error estimate (e.g. Gauss in fixed-step mode) says so.
+  void report_no_error_estimate() { step_error_valid_ = false; }
+  void report_beta(double err2_norm, double err1_norm) {
+    step_beta_ = err1_norm > 0 ? err2_norm / err1_norm : -1.0;
+  }
+  double t0() const { return t0_; }
+  double initial_step() const { return h_; }
   // Evaluates f in one batch and counts it.
   void eval(int n, const double* t, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F);
   double error_norm(const Vec& err, const Vec& y, const Vec& y_new) const;
@@ -94,6 +142,11 @@ class Integrator {
 
  private:
   bool take_fixed_step(double t, double h);
+  void apply_stiffness_tests(double t);
+  SolverOptions options_;
+  double step_h_lambda_ = -1, step_beta_ = -1;
+  bool step_error_valid_ = true;
+  int eigen_hits_ = 0, eigen_clean_ = 0, beta_run_ = 0;
   Problem* problem_ = nullptr;
   bool fixed_ = true;
   double h_ = 0.01, rtol_ = 1e-6, atol_ = 1e-8;

@@ -22,6 +22,7 @@ struct RunSettings {
   double h = 0.05, rtol = 1e-6, atol = 1e-8;
   double t0 = 0, t_end = 60, output_dt = 0.1;
   double capsize_roll = 1.2;  // [rad]
+  ode::SolverOptions solver;
   // Validates the [integrator] and [run] keys (method names, the step grid); throws ConfigError.
   static RunSettings from_config(const Config& c);
 };

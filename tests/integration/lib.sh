@@ -31,6 +31,8 @@ check() {  # check DESCRIPTION COMMAND...: one assertion
   fi
 }
 finish() {
+  # Loss diagnostics of this namespace (kernel UDP counters), for a failing run's log.
+  [ "$failed" = 0 ] || awk '/^Udp:/ { n++ } n == 2 && /^Udp:/ { print "udp: InErrors " $4 ", RcvbufErrors " $6; exit }' /proc/net/snmp >&2
   echo "$NAME: $passed passed, $failed failed"
   [ "$failed" = 0 ]
   exit $?

@@ -48,9 +48,12 @@ double omega_from_wavenumber(double k, double depth);
 WaveField regular_wave(double height, double period, double direction, double phase, double depth,
                        double current_speed, double current_direction, double ramp_s);
 
-// The sea a scenario describes ([wave] keys); `ship_heading` turns the relative heading into an
-// earth direction. Throws ConfigError for an impossible combination.
+// The sea a scenario describes ([wave] keys): none, one regular wave, or the realisation of an
+// irregular sea (shipsim/realisation.hpp). Throws ConfigError for an impossible combination.
 WaveField from_config(const Config& c);
+// Direction of travel of the (mean) wave, from north, clockwise [rad]: initial.heading_deg +
+// wave.relative_heading_deg.
+double direction_from_config(const Config& c);
 
 // Point kinematics (linear Airy, deep or finite depth). Above the mean level the dynamic pressure
 // is continued by shifting to the local surface (ship_physics.md 3.6 option (b)):

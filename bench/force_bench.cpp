@@ -1,0 +1,295 @@
+// shipsim-force-bench: microseconds per force evaluation against the number of hull sections and
+// wave components. For every case it times HullModel::force, PressureIntegrator::integrate alone
+// and the straightforward reference integrate_reference (the kernel before optimisation), each on
+// one state repeated and on a batch of 14 different states (the size of a finite-difference
+// Jacobian request). Times are the thread's CPU time; every figure is the median over --repeats repetitions,
+// and repetitions run the cases in turn, so a busy machine slows every case alike and the ratios
+// stay meaningful.
+#include <algorithm>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "shipsim/cli.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/json_writer.hpp"
+
+namespace {
+
+using namespace shipsim;
+using hull::HullModel;
+constexpr int kBatch = 14;
+
+std::vector<int> parse_list(const std::string& text, const std::string& option, int lo, int hi) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < lo || v > hi) {
+      throw ConfigError("--" + option + " " + text +
+                        ": expected a comma-separated list of integers " + std::to_string(lo) +
+                        ".." + std::to_string(hi));
+    }
+    out.push_back(static_cast<int>(v));
+  }
+  if (out.empty()) throw ConfigError("--" + option + ": expected at least one value");
+  return out;
+}
+
+// A sea of n components: one regular beam wave (H 2 m, T 9 s, the default scenario) for n = 1,
+// otherwise an ITTC (Pierson-Moskowitz) sea of Hs 3 m, Tp 9 s from 0.3 to 2.0 rad/s, directions
+// spread cos^2 about the beam, random phases (fixed seed).
+wave::WaveField sea(int n) {
+  if (n == 1) return wave::regular_wave(2.0, 9.0, kPi / 2, 0.0, 0.0, 0.0, 0.0, 0.0);
+  std::mt19937_64 rng(20240611u + static_cast<unsigned>(n));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double hs = 3.0, wp = 2 * kPi / 9.0, w0 = 0.3, w1 = 2.0, dw = (w1 - w0) / n;
+  wave::WaveField f;
+  for (int i = 0; i < n; ++i) {
+    wave::Component c;
+    c.omega = w0 + (i + u(rng)) * dw;
+    const double s = 5.0 / 16.0 * hs * hs * std::pow(wp, 4) / std::pow(c.omega, 5) *
+                     std::exp(-1.25 * std::pow(wp / c.omega, 4));
+    c.amplitude = std::sqrt(2 * s * dw);
+    c.k = wave::wavenumber_from_omega(c.omega, 0.0);
+    // cos^2 spreading over +-90 deg by rejection sampling.
+    double spread;
+    do {
+      spread = (u(rng) - 0.5) * kPi;
+    } while (u(rng) > std::pow(std::cos(spread), 2));
+    c.direction = kPi / 2 + spread;
+    c.phase = 2 * kPi * u(rng);
+    f.components.push_back(c);
+  }
+  f.description = std::to_string(n) + " components";
+  return f;
+}
+
+// States about the calm-water equilibrium at 3 m/s: heave, roll, pitch and yaw offsets different
+// for every batch member, placed along the wave, so the surface cuts the hull differently each
+// time.
+std::vector<StateVector> states(const HullModel& m) {
+  std::vector<StateVector> out;
+  for (int i = 0; i < kBatch; ++i) {
+    const double s = std::sin(0.9 * i + 0.3), c = std::cos(1.3 * i);
+    StateVector y = StateVector::Zero();
+    y(idx::x) = 7.0 * i;
+    y(idx::y) = -3.0 * i;
+    y(idx::z) = m.properties().equilibrium_z + 0.3 * s;
+    y(idx::phi) = deg2rad(15.0 * c);
+    y(idx::theta) = m.properties().equilibrium_theta + deg2rad(2.0 * s);
+    y(idx::psi) = deg2rad(5.0 * s);
+    y(idx::u) = 3.0;
+    y(idx::v) = 0.1 * c;
+    y(idx::r) = 0.01 * s;
+    y(idx::delta) = deg2rad(5.0 * c);
+    out.push_back(y);
+  }
+  return out;
+}
+
+hull::Pose pose_of(const StateVector& y) {
+  hull::Pose p;
+  p.position = y.segment<3>(idx::x);
+  p.phi = y(idx::phi);
+  p.theta = y(idx::theta);
+  p.psi = y(idx::psi);
+  return p;
+}
+
+struct Case {
+  int stations = 0, components = 0, vertices = 0, triangles = 0;
+  std::unique_ptr<HullModel> model;
+  std::unique_ptr<hull::PressureIntegrator> pressure;
+  wave::WaveField field;
+  std::vector<StateVector> y;
+  std::vector<hull::Pose> pose;
+  // Timings per repetition [us per state].
+  enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kNum };
+  std::vector<double> us[kNum];
+  long count[kNum] = {};  // evaluations per repetition (calibrated)
+};
+
+volatile double g_sink = 0;  // keeps the results alive
+
+// One evaluation (one state, or the whole batch) of quantity q.
+void evaluate(Case& c, int q, int& next) {
+  double sum = 0;
+  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  const int n = batch ? kBatch : 1;
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<size_t>(batch ? k : 0);
+    const double t = 10.0 + 0.05 * next++;
+    if (q == Case::kForce || q == Case::kForceBatch) {
+      sum += c.model->force(t, c.y[i])(3);
+    } else {
+      hull::PressureForce pf;
+      if (q == Case::kFast || q == Case::kFastBatch) {
+        c.pressure->integrate(c.field, t, c.pose[i], pf);
+      } else {
+        c.pressure->integrate_reference(c.field, t, c.pose[i], pf);
+      }
+      sum += pf.wave_moment.x();
+    }
+  }
+  g_sink = g_sink + sum;
+}
+
+// CPU time of this thread [us]: on a shared machine time spent descheduled is not ours.
+double cpu_us() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+// Time `count` evaluations; returns microseconds per state.
+double time_once(Case& c, int q, long count) {
+  int next = 0;
+  const double t0 = cpu_us();
+  for (long i = 0; i < count; ++i) evaluate(c, q, next);
+  const double us = cpu_us() - t0;
+  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  return us / static_cast<double>(count * (batch ? kBatch : 1));
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace po = boost::program_options;
+  const std::string prog = "shipsim-force-bench";
+  std::string hull = std::string(SHIPSIM_SOURCE_DIR) + "/hulls/fishing_vessel.hull";
+  std::string stations_text = "21,41,81", components_text = "1,50,200";
+  int repeats = 7;
+  double rep_ms = 40;
+  bool reference = true;
+  po::options_description own("Benchmark options");
+  own.add_options()
+      ("hull", po::value<std::string>(&hull),
+       "hull file or built-in spec (default: the fishing vessel)")
+      ("stations", po::value<std::string>(&stations_text),
+       "section counts, comma-separated (21,41,81)")
+      ("components", po::value<std::string>(&components_text),
+       "wave component counts, comma-separated (1,50,200)")
+      ("repeats", po::value<int>(&repeats), "repetitions per figure; the median is reported (7)")
+      ("rep-ms", po::value<double>(&rep_ms), "target duration of one repetition [ms] (40)")
+      ("no-reference", "skip the (slow) reference kernel")
+      ("json", "print JSON");
+  auto cl = parse_command_line(argc, argv, prog,
+                               "Times HullModel::force and PressureIntegrator::integrate against "
+                               "the number of sections and wave components.",
+                               own, false);
+  return guarded_main(prog, [&]() -> int {
+    const auto stations = parse_list(stations_text, "stations", 3, 401);
+    const auto components = parse_list(components_text, "components", 0, 100000);
+    if (repeats < 1 || repeats > 1000) throw ConfigError("--repeats must be 1..1000");
+    if (!(rep_ms > 0) || rep_ms > 60000) throw ConfigError("--rep-ms must be in (0, 60000]");
+    reference = cl.vm.count("no-reference") == 0;
+
+    std::vector<Case> cases;
+    for (int ns : stations) {
+      for (int nc : components) {
+        Case c;
+        c.stations = ns;
+        c.components = nc;
+        const Config cfg = Config::load(
+            "", {"ship.hull=" + hull, "ship.stations=" + std::to_string(ns), "wave.type=none"});
+        c.model = std::make_unique<HullModel>(cfg);
+        c.field = sea(nc);
+        c.model->set_wave_field(c.field);
+        c.pressure = std::make_unique<hull::PressureIntegrator>(c.model->hydrostatics().mesh());
+        c.vertices = static_cast<int>(c.pressure->mesh().vertices.size());
+        c.triangles = static_cast<int>(c.pressure->mesh().triangles.size());
+        c.y = states(*c.model);
+        for (const auto& y : c.y) c.pose.push_back(pose_of(y));
+        cases.push_back(std::move(c));
+      }
+    }
+    std::vector<int> quantities = {Case::kForce, Case::kForceBatch, Case::kFast, Case::kFastBatch};
+    if (reference) {
+      quantities.push_back(Case::kRef);
+      quantities.push_back(Case::kRefBatch);
+    }
+    // Calibrate the evaluations per repetition from a first timing (also the warm-up).
+    for (auto& c : cases) {
+      for (int q : quantities) {
+        const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+        const double us = time_once(c, q, 1) * (batch ? kBatch : 1);
+        const double again = time_once(c, q, 1) * (batch ? kBatch : 1);
+        c.count[q] = std::max(1L, static_cast<long>(rep_ms * 1e3 / std::min(us, again)));
+      }
+    }
+    for (int r = 0; r < repeats; ++r) {
+      for (auto& c : cases) {
+        for (int q : quantities) c.us[q].push_back(time_once(c, q, c.count[q]));
+      }
+    }
+    // Baseline: 41 sections, 1 component if measured, else the first case.
+    const Case* base = &cases.front();
+    for (const auto& c : cases) {
+      if (c.stations == 41 && c.components == 1) base = &c;
+    }
+    const double base_us = median(base->us[Case::kFast]);
+    if (cl.vm.count("json")) {
+      JsonWriter j(std::cout);
+      j.begin_object();
+      j.key("hull").value(hull);
+      j.key("kernel_instruction_set").value(hull::PressureIntegrator::kernel_instruction_set());
+      j.key("repeats").value(repeats);
+      j.key("batch_size").value(kBatch);
+      j.key("baseline").begin_object();
+      j.key("stations").value(base->stations);
+      j.key("components").value(base->components);
+      j.key("integrate_us").value(base_us);
+      j.end_object();
+      j.key("cases").begin_array();
+      for (const auto& c : cases) {
+        j.begin_object();
+        j.key("stations").value(c.stations);
+        j.key("components").value(c.components);
+        j.key("vertices").value(c.vertices);
+        j.key("triangles").value(c.triangles);
+        j.key("force_us").value(median(c.us[Case::kForce]));
+        j.key("force_batch_us").value(median(c.us[Case::kForceBatch]));
+        j.key("integrate_us").value(median(c.us[Case::kFast]));
+        j.key("integrate_batch_us").value(median(c.us[Case::kFastBatch]));
+        j.key("cost_vs_baseline").value(median(c.us[Case::kFast]) / base_us);
+        if (reference) {
+          j.key("reference_us").value(median(c.us[Case::kRef]));
+          j.key("reference_batch_us").value(median(c.us[Case::kRefBatch]));
+          j.key("speedup").value(median(c.us[Case::kRef]) / median(c.us[Case::kFast]));
+          j.key("speedup_batch")
+              .value(median(c.us[Case::kRefBatch]) / median(c.us[Case::kFastBatch]));
+        }
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+      std::cout << "\n";
+    } else {
+      std::printf("%s, kernel %s, median of %d, batch of %d; us per state\n", hull.c_str(),
+                  hull::PressureIntegrator::kernel_instruction_set(), repeats, kBatch);
+      std::printf("%8s %6s %8s %9s %9s %9s %9s %9s %9s %8s\n", "sections", "comps", "force",
+                  "force/b", "integ", "integ/b", "ref", "ref/b", "speedup", "vs base");
+      for (const auto& c : cases) {
+        const double ref = reference ? median(c.us[Case::kRef]) : NAN;
+        const double refb = reference ? median(c.us[Case::kRefBatch]) : NAN;
+        std::printf("%8d %6d %8.2f %9.2f %9.2f %9.2f %9.1f %9.1f %9.1f %8.2f\n", c.stations,
+                    c.components, median(c.us[Case::kForce]), median(c.us[Case::kForceBatch]),
+                    median(c.us[Case::kFast]), median(c.us[Case::kFastBatch]), ref, refb,
+                    ref / median(c.us[Case::kFast]), median(c.us[Case::kFast]) / base_us);
+      }
+    }
+    return 0;
+  });
+}
