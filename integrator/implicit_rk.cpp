@@ -178,7 +178,7 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
   const bool newton = options().iteration == SolverOptions::Iteration::kNewton;
   const int kmax = max_iterations();
   double worst_theta = 0;
-  int iterations = 0;
+  int iterations = 0, worst_stage_iterations = 0;
   for (int i = 0; i < s_; ++i) {
     const double gamma = tab_.a(i, i);
     const double ti = t + tab_.c[static_cast<size_t>(i)] * h;
@@ -197,7 +197,9 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
     double dprev = 0, rate_sum = 0;
     int rates = 0;
     bool ok = false;
+    int stage_iterations = 0;
     for (int k = 0; k < kmax; ++k) {
+      ++stage_iterations;
       tmp_ = y + z;
       eval(1, &ti, tmp_, Fstage_.col(i));
       ++stats_.newton_iterations;
@@ -216,6 +218,7 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
         break;
       }
     }
+    worst_stage_iterations = std::max(worst_stage_iterations, stage_iterations);
     if (!ok) {
       last_iterations_ = iterations;
       return false;
@@ -228,8 +231,10 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
     // K_i from the converged stage, without another evaluation: Z_i = rhs + h a_ii K_i.
     K_.col(i) = (z - rhs_) / (h * gamma);
   }
+  // RADAU5's refresh rule (> 2 iterations, theta > 1e-3) applied to the slowest stage system; an
+  // average over the stages (integer-divided, as before) hid stale Jacobians on stiff stretches.
   last_theta_ = worst_theta;
-  last_iterations_ = iterations / s_;
+  last_iterations_ = worst_stage_iterations;
   return true;
 }
 
