@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include "run_tool.hpp"
@@ -23,22 +22,28 @@ ToolRun run(const std::string& args) {
   return shipsim::testing::run_tool(std::string(SHIPSIM_HYDROSTATICS_TOOL) + " " + args);
 }
 
+// The number after "key": in the tool's JSON (plain scanning: GCC 12 warns falsely inside <regex>
+// in the sanitizer build).
+double number_at(const std::string& json, size_t pos) { return std::stod(json.substr(pos)); }
+
 double number(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\"" + key + "\":([-+0-9.eE]+)"))) {
+  const std::string needle = "\"" + key + "\":";
+  const size_t at = json.find(needle);
+  if (at == std::string::npos) {
     ADD_FAILURE() << "no " << key << " in " << json;
     return NAN;
   }
-  return std::stod(m[1]);
+  return number_at(json, at + needle.size());
 }
 
-// heel [deg] -> GZ [m]
+// heel [deg] -> GZ [m], from the list of {"heel_deg":..,"gz_m":..} objects.
 std::map<double, double> gz_curve(const std::string& json) {
   std::map<double, double> gz;
-  const std::regex pair("\\{\"heel_deg\":([-+0-9.eE]+),\"gz_m\":([-+0-9.eE]+)\\}");
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), pair); it != std::sregex_iterator();
-       ++it) {
-    gz[std::stod((*it)[1])] = std::stod((*it)[2]);
+  const std::string heel = "{\"heel_deg\":", arm = ",\"gz_m\":";
+  for (size_t at = json.find(heel); at != std::string::npos; at = json.find(heel, at + 1)) {
+    const size_t g = json.find(arm, at);
+    if (g == std::string::npos) break;
+    gz[number_at(json, at + heel.size())] = number_at(json, g + arm.size());
   }
   return gz;
 }
