@@ -1,7 +1,7 @@
 # shipsim_integrator: ODE interface, tableau registry, steppers, ship dynamics, the lock-step run
 # (no LCM).
 add_library(shipsim_integrator integrator.cpp butcher_tableaux.cpp explicit_rk.cpp implicit_rk.cpp
-  jacobian.cpp rosenbrock.cpp order_conditions.cpp
+  jacobian.cpp rosenbrock.cpp order_conditions.cpp initial_step.cpp
   sundials.cpp methods.cpp
   ship_dynamics.cpp simulation.cpp)
 target_include_directories(shipsim_integrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
