@@ -1,20 +1,28 @@
 # shipsim_lcm_types(<target> <dir>): one add_custom_command per .lcm file (one struct per file),
 # generating <build>/lcmgen/<package>/<struct>.hpp with `lcm-gen -x`, so touching one .lcm regenerates
 # one header. <target> is an INTERFACE library with the generated include dir and LCM::lcm.
+# shipsim_lcm_struct_of(<file.lcm> <pkg var> <name var>): the package and the struct a .lcm declares
+# (one struct per file).
+function(shipsim_lcm_struct_of f pkg_var name_var)
+  file(READ "${f}" text)
+  string(REGEX REPLACE "//[^\n]*" "" text "${text}")
+  string(REGEX MATCH "package[ \t\r\n]+([A-Za-z0-9_]+)" _ "${text}")
+  set(pkg "${CMAKE_MATCH_1}")
+  string(REGEX MATCH "struct[ \t\r\n]+([A-Za-z0-9_]+)" _ "${text}")
+  set(name "${CMAKE_MATCH_1}")
+  if(NOT pkg OR NOT name)
+    message(FATAL_ERROR "${f}: expected one 'package' and one 'struct' declaration")
+  endif()
+  set(${pkg_var} "${pkg}" PARENT_SCOPE)
+  set(${name_var} "${name}" PARENT_SCOPE)
+endfunction()
+
 function(shipsim_lcm_types target dir)
   file(GLOB lcm_files CONFIGURE_DEPENDS "${dir}/*.lcm")
   set(gen_dir "${CMAKE_BINARY_DIR}/lcmgen")
   set(headers "")
   foreach(f IN LISTS lcm_files)
-    file(READ "${f}" text)
-    string(REGEX REPLACE "//[^\n]*" "" text "${text}")
-    string(REGEX MATCH "package[ \t\r\n]+([A-Za-z0-9_]+)" _ "${text}")
-    set(pkg "${CMAKE_MATCH_1}")
-    string(REGEX MATCH "struct[ \t\r\n]+([A-Za-z0-9_]+)" _ "${text}")
-    set(name "${CMAKE_MATCH_1}")
-    if(NOT pkg OR NOT name)
-      message(FATAL_ERROR "${f}: expected one 'package' and one 'struct' declaration")
-    endif()
+    shipsim_lcm_struct_of("${f}" pkg name)
     set(out "${gen_dir}/${pkg}/${name}.hpp")
     add_custom_command(OUTPUT "${out}"
       COMMAND ${LCM_GEN_EXECUTABLE} -x --cpp-hpath "${gen_dir}" "${f}"

@@ -31,8 +31,10 @@ bool parse_double(const std::string& s, double& out) {
 }
 
 // Validators: each returns "" when fine, else what is allowed.
-std::function<std::string(const std::string&)> number_in(double lo, double hi, bool lo_open,
-                                                          bool hi_open, bool optional = false) {
+// `optional`: empty text is accepted too, and means `empty_means` (named in the message).
+std::function<std::string(const std::string&)> number_in(
+    double lo, double hi, bool lo_open, bool hi_open, bool optional = false,
+    const std::string& empty_means = "the hull file's value") {
   return [=](const std::string& s) -> std::string {
     if (optional && s.empty()) return "";
     double v = 0;
@@ -41,7 +43,7 @@ std::function<std::string(const std::string&)> number_in(double lo, double hi, b
     if (std::isfinite(lo)) want << (lo_open ? " > " : " >= ") << lo;
     if (std::isfinite(lo) && std::isfinite(hi)) want << " and";
     if (std::isfinite(hi)) want << (hi_open ? " < " : " <= ") << hi;
-    if (optional) want << ", or empty for the hull file's value";
+    if (optional) want << ", or empty for " << empty_means;
     if (!parse_double(s, v)) return want.str();
     if (std::isfinite(lo) && (lo_open ? v <= lo : v < lo)) return want.str();
     if (std::isfinite(hi) && (hi_open ? v >= hi : v > hi)) return want.str();
@@ -52,7 +54,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 auto positive() { return number_in(0, kInf, true, false); }
 auto non_negative() { return number_in(0, kInf, false, false); }
 auto any_number() { return number_in(-kInf, kInf, false, false); }
-auto optional_positive() { return number_in(0, kInf, true, false, true); }
+auto optional_positive(const std::string& empty_means = "the hull file's value") {
+  return number_in(0, kInf, true, false, true, empty_means);
+}
 auto optional_number() { return number_in(-kInf, kInf, false, false, true); }
 
 std::function<std::string(const std::string&)> integer_in(long long lo, long long hi) {
@@ -75,6 +79,28 @@ std::function<std::string(const std::string&)> one_of(std::vector<std::string> a
     return want;
   };
 }
+// A 6x6 matrix: empty, 6 numbers (its diagonal) or 36 (row by row), commas and/or spaces between.
+std::function<std::string(const std::string&)> matrix6() {
+  return [](const std::string& s) -> std::string {
+    size_t n = 0, i = 0;
+    bool ok = true;
+    while (i < s.size() && ok) {
+      if (s[i] == ',' || s[i] == ' ' || s[i] == '\t') {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < s.size() && s[j] != ',' && s[j] != ' ' && s[j] != '\t') ++j;
+      double v = 0;
+      ok = parse_double(s.substr(i, j - i), v);
+      ++n;
+      i = j;
+    }
+    if (ok && (n == 0 || n == 6 || n == 36)) return "";
+    return "6 numbers (the diagonal) or 36 (a 6x6 matrix, row by row) separated by commas or "
+           "spaces, or empty for the value from the hull";
+  };
+}
 std::function<std::string(const std::string&)> any_text() {
   return [](const std::string&) { return std::string(); };
 }
@@ -93,14 +119,16 @@ std::vector<KeySpec> build_schema() {
       {"wave.height_m", "1.0", "regular wave height, crest to trough [m]", non_negative()},
       {"wave.period_s", "6.0", "regular wave period [s] (ignored when wave.length_m is set)",
        positive()},
-      {"wave.length_m", "", "regular wave length [m]; empty: from the period", optional_positive()},
+      {"wave.length_m", "", "regular wave length [m]; empty: from the period",
+       optional_positive("the length from the period")},
       {"wave.relative_heading_deg", "90",
        "wave direction (an irregular sea's mean direction) relative to the initial heading: "
        "0 following, 90 beam (toward starboard), 180 head [deg]",
        number_in(-360, 360, false, false)},
       {"wave.phase_deg", "0", "phase of the regular wave at t = 0 at the origin [deg]",
        any_number()},
-      {"wave.depth_m", "", "water depth [m]; empty: infinite (deep water)", optional_positive()},
+      {"wave.depth_m", "", "water depth [m]; empty: infinite (deep water)",
+       optional_positive("infinite depth")},
       {"wave.ramp_s", "0", "start-up ramp of the wave amplitude [s]", non_negative()},
       {"wave.current_speed_mps", "0", "uniform current speed [m/s]", non_negative()},
       {"wave.current_direction_deg", "0",
@@ -172,18 +200,54 @@ std::vector<KeySpec> build_schema() {
        optional_positive()},
       {"ship.kzz_over_l", "", "yaw radius of gyration / Lpp; empty: the hull file's value",
        optional_positive()},
-      {"ship.roll_damping_ratio", "0.05", "linear roll damping, fraction of critical [-]",
+      {"ship.roll_damping", "auto",
+       "roll damping: ikeda (Ikeda's simplified method from the hull, its bilge keels, the "
+       "speed and the roll period), coefficients (ship.roll_damping_ratio and "
+       "ship.roll_damping_quadratic), or auto (coefficients if the scenario sets either key, "
+       "else ikeda)",
+       one_of({"auto", "ikeda", "coefficients"})},
+      {"ship.roll_damping_ratio", "0.05",
+       "linear roll damping, fraction of critical [-] (with ship.roll_damping = coefficients)",
        number_in(0, 2, false, false)},
       {"ship.roll_damping_quadratic", "0.0",
-       "quadratic roll damping B2 / (I44 + A44) [1/rad]", non_negative()},
-      {"ship.heave_damping_ratio", "0.2", "linear heave damping, fraction of critical [-]",
+       "quadratic roll damping B2 / (I44 + A44) [1/rad] (with ship.roll_damping = coefficients)",
+       non_negative()},
+      {"ship.heave_pitch_damping", "auto",
+       "linear heave and pitch damping: strip (strip-theory wave damping of the sections at the "
+       "natural heave and pitch frequencies, Frank close-fit), ratios (ship.heave_damping_ratio "
+       "and ship.pitch_damping_ratio), or auto (ratios if the scenario sets either key, else "
+       "strip)",
+       one_of({"auto", "strip", "ratios"})},
+      {"ship.heave_damping_ratio", "0.2",
+       "linear heave damping, fraction of critical [-] (with ship.heave_pitch_damping = ratios)",
        number_in(0, 2, false, false)},
-      {"ship.pitch_damping_ratio", "0.2", "linear pitch damping, fraction of critical [-]",
+      {"ship.pitch_damping_ratio", "0.2",
+       "linear pitch damping, fraction of critical [-] (with ship.heave_pitch_damping = ratios)",
        number_in(0, 2, false, false)},
       {"ship.crossflow_drag_coefficient", "0.8",
        "sectional cross-flow drag coefficient C_D on the local draft [-]", non_negative()},
       {"ship.resistance_coefficient", "0.006",
        "total resistance coefficient C_T on the wetted surface [-]", non_negative()},
+
+      {"forces.model", "nonlinear",
+       "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "
+       "hull) or linear (the paper's eqs. 16-17: constant linear.a, linear.b, linear.c)",
+       one_of({"nonlinear", "linear"})},
+      {"forces.diffraction", "on",
+       "low-encounter-frequency diffraction force in sway, yaw and roll (Ohkusu/Umeda)",
+       one_of({"on", "off"})},
+      {"linear.a", "",
+       "forces.model = linear: added-mass matrix A [kg, kg m, kg m^2] (a_jk = M_RB + A); "
+       "empty: strip theory",
+       matrix6()},
+      {"linear.b", "",
+       "forces.model = linear: damping matrix b_jk [N s/m, N m s/rad, ...]; empty: the linear "
+       "heave, roll and pitch damping of [ship]",
+       matrix6()},
+      {"linear.c", "",
+       "forces.model = linear: restoring matrix c_jk on the deviation from equilibrium [N/m, "
+       "N m/rad, ...]; empty: the calm-water hydrostatic stiffness in heave, roll and pitch",
+       matrix6()},
 
       {"rudder.area_m2", "", "rudder area [m^2]; empty: the hull file's value", optional_positive()},
       {"rudder.span_m", "", "rudder span [m]; empty: the hull file's value", optional_positive()},
@@ -193,14 +257,61 @@ std::vector<KeySpec> build_schema() {
       {"rudder.max_rate_degps", "5", "steering-gear rate limit [deg/s]", positive()},
 
       {"autopilot.law", "pd",
-       "control law: pd (paper eq. 15) or fixed (a constant angle, autopilot.rudder_deg)",
-       one_of({"pd", "fixed"})},
-      {"autopilot.rudder_deg", "0", "the fixed law's rudder angle, positive to starboard [deg]",
+       "control law: pd (paper eq. 15), pid (pd plus an integral with anti-windup), zigzag (the "
+       "IMO zig-zag manoeuvre) or fixed (autopilot.rudder_deg, or autopilot.rudder_schedule)",
+       one_of({"pd", "pid", "zigzag", "fixed"})},
+      {"autopilot.rudder_deg", "0",
+       "the fixed law's rudder angle (before the schedule's first time), positive to starboard "
+       "[deg]",
        number_in(-90, 90, false, false)},
+      {"autopilot.rudder_schedule", "",
+       "fixed law: piecewise-constant rudder T:DEG,T:DEG,... (from time T [s] the angle DEG "
+       "[deg]); empty: the constant autopilot.rudder_deg",
+       [](const std::string& v) -> std::string {
+         if (v.empty()) return "";
+         double prev = -1;
+         std::istringstream in(v);
+         std::string item;
+         bool ok = v.back() != ',';
+         while (ok && std::getline(in, item, ',')) {
+           const auto colon = item.find(':');
+           double t = 0, d = 0;
+           ok = colon != std::string::npos && parse_double(trim(item.substr(0, colon)), t) &&
+                parse_double(trim(item.substr(colon + 1)), d) && t >= 0 && t > prev &&
+                std::abs(d) <= 90;
+           prev = t;
+         }
+         return ok ? "" : "T:DEG pairs separated by commas (e.g. 0:10,30:-10), times >= 0 [s] "
+                          "strictly increasing, angles from -90 to 90 [deg], or empty";
+       }},
+      {"autopilot.ki", "0.02",
+       "pid: integral gain, delta_c = -kp e - ki int(e) dt - kd psi' [1/s]", any_number()},
+      {"autopilot.anti_windup", "conditional",
+       "pid: conditional (no integration while the command is beyond rudder.max_angle_deg and "
+       "the error pushes it further), back-calculation (autopilot.tracking_time_s) or off",
+       one_of({"conditional", "back-calculation", "off"})},
+      {"autopilot.tracking_time_s", "5",
+       "pid with back-calculation: tracking time constant Tt of the integral's reset [s]",
+       positive()},
+      {"autopilot.zigzag_rudder_deg", "10",
+       "zigzag: rudder angle of the manoeuvre (10 for the IMO 10/10, 20 for 20/20) [deg]",
+       number_in(0, 90, true, false)},
+      {"autopilot.zigzag_heading_deg", "",
+       "zigzag: heading deviation from the base course that reverses the rudder [deg]; empty: "
+       "the rudder angle",
+       [](const std::string& v) -> std::string {
+         const std::string e = v.empty() ? "" : number_in(0, 90, true, false)(v);
+         return e.empty() ? e : e + ", or empty for the rudder angle";
+       }},
+      {"autopilot.zigzag_first", "starboard", "zigzag: side of the first rudder execute",
+       one_of({"starboard", "port"})},
+      {"autopilot.zigzag_start_s", "0",
+       "zigzag: time of the first rudder execute, rudder amidships before [s]", non_negative()},
       {"autopilot.kp", "1.0", "heading gain: delta_c = -kp (psi - psi_ref) - kd r [-]",
        any_number()},
       {"autopilot.kd", "1.0", "yaw-rate gain [s]", any_number()},
-      {"autopilot.heading_deg", "", "heading to hold [deg]; empty: the initial heading",
+      {"autopilot.heading_deg", "",
+       "heading to hold (zigzag: the base course) [deg]; empty: the initial heading",
        optional_number()},
 
       {"initial.speed_mps", "3.0", "initial and service speed through the water [m/s]",
@@ -233,11 +344,26 @@ std::vector<KeySpec> build_schema() {
       {"integrator.stiffness_threshold", "",
        "h|lambda| above which the eigenvalue test flags a step; empty: the method's (4.0 for "
        "higham-hall, as in the paper)",
-       optional_positive()},
+       optional_positive("the method's threshold")},
       {"integrator.stiffness_counting", "each-step",
        "eigenvalue test: each-step (every flagged step, as in the paper's figures) or dopri "
        "(15 hits without 6 clean steps between, Hairer's dopri5)",
        one_of({"each-step", "dopri"})},
+      {"integrator.auto_tests", "eigen",
+       "method auto: the stiffness test(s) that switch it to its implicit method: eigen (h|lambda| "
+       "beyond the threshold), beta (second estimate below the first), either or both",
+       one_of({"eigen", "beta", "either", "both"})},
+      {"integrator.auto_persistence", "10",
+       "method auto: flagged steps (without 6 clean ones between) before it switches to implicit",
+       integer_in(1, 100000)},
+      {"integrator.auto_return_steps", "10",
+       "method auto: steps in a row with h|lambda| well inside the explicit stability region "
+       "before it switches back",
+       integer_in(1, 100000)},
+      {"integrator.auto_return_fraction", "0.5",
+       "method auto: 'well inside' is h|lambda| below this fraction of the explicit method's real "
+       "stability boundary [-]",
+       number_in(0, 1, true, true)},
       {"integrator.output_dt", "0.1",
        "control and output interval: STATE, RUDDER_CMD and SOLVER_STATS at each multiple [s]",
        positive()},
@@ -251,6 +377,10 @@ std::vector<KeySpec> build_schema() {
        number_in(0.01, 600, false, false)},
       {"run.startup_timeout_s", "20", "how long to wait for the other nodes at start [s]",
        number_in(0.1, 600, false, false)},
+      {"run.realtime_factor", "0",
+       "0: lock-step, as fast as possible; F > 0: real-time mode, simulated time paced to the "
+       "wall clock x F, the autopilot answering asynchronously (shipsim-launch --realtime F) [-]",
+       number_in(0, 1e6, false, false)},
   };
   std::sort(s.begin(), s.end(), [](const KeySpec& a, const KeySpec& b) { return a.key < b.key; });
   return s;
@@ -446,7 +576,12 @@ std::string Config::to_ini() const {
     const KeySpec* spec = find_spec(key);
     // Paths are written resolved, so the text reruns the case from any directory.
     const bool file_path = spec && spec->is_path && v.text.find(':') == std::string::npos;
-    out << key.substr(sec.size() + 1) << " = " << (file_path ? path(key).string() : v.text) << "\n";
+    // A key left at its default is written as a comment: choices such as ship.roll_damping = auto
+    // depend on whether a key was set, and the text must rerun the same case. Paths are always
+    // written, resolved, since a default path would be resolved against another directory.
+    const bool as_comment = v.is_default && !(spec && spec->is_path);
+    out << (as_comment ? "# " : "") << key.substr(sec.size() + 1) << " = "
+        << (file_path ? path(key).string() : v.text) << (as_comment ? "  (default)" : "") << "\n";
   }
   return out.str();
 }

@@ -1,6 +1,8 @@
-# shipsim_hull: geometry, hydrostatics, Froude-Krylov, radiation, manoeuvring, rudder (no LCM).
+# shipsim_hull: geometry, hydrostatics, Froude-Krylov, diffraction, radiation, roll damping,
+# manoeuvring, rudder, the linear model (no LCM).
 add_library(shipsim_hull hull_geometry.cpp hull_mesh.cpp froude_krylov.cpp pressure_kernel.cpp
-  pressure_kernel_baseline.cpp hydrostatics.cpp strip_theory.cpp manoeuvring.cpp hull_model.cpp)
+  pressure_kernel_baseline.cpp hydrostatics.cpp strip_theory.cpp manoeuvring.cpp hull_model.cpp
+  diffraction.cpp roll_damping.cpp linear_model.cpp radiation_2d.cpp)
 # The pressure kernels once more for AVX2 and AVX-512, each in its own translation unit with its
 # -march; pressure_kernel.cpp calls one only on a CPU that has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -8,6 +10,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set_source_files_properties(pressure_kernel_v3.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3")
   set_source_files_properties(pressure_kernel_v4.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
   set_source_files_properties(pressure_kernel.cpp PROPERTIES COMPILE_DEFINITIONS SHIPSIM_KERNEL_X86)
+  # Its loops are cloned per ISA (target_clones); no FMA contraction keeps them bit-identical.
+  set_source_files_properties(diffraction.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 target_include_directories(shipsim_hull PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_hull PUBLIC shipsim_common shipsim_wave PRIVATE shipsim_warnings)

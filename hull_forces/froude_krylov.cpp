@@ -403,8 +403,11 @@ void PressureIntegrator::integrate_reference(const wave::WaveField& field, doubl
     }
     double dyn = 0;
     for (const auto& c : field.components) {
+      // cosh(k(h - d))/cosh(k h) in a form that cannot overflow for large k h.
       const double decay = deep ? std::exp(-c.k * d)
-                                : std::cosh(c.k * (field.depth - d)) / std::cosh(c.k * field.depth);
+                                : std::exp(-c.k * d) *
+                                      (1.0 + std::exp(-2.0 * c.k * (field.depth - d))) /
+                                      (1.0 + std::exp(-2.0 * c.k * field.depth));
       dyn += c.amplitude * decay *
              std::cos(c.k * (e.x() * std::cos(c.direction) + e.y() * std::sin(c.direction)) -
                       c.omega * t + c.phase);

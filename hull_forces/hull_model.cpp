@@ -1,6 +1,9 @@
 #include "shipsim/hull_model.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Cholesky>
 
 #include "shipsim/strip_theory.hpp"
 
@@ -30,7 +33,8 @@ LoadingCondition loading_from(const Config& c, const HullGeometry& g) {
 
 const std::array<std::string, kNumTerms>& term_names() {
   static const std::array<std::string, kNumTerms> n = {
-      "hydrostatic", "froude_krylov", "gravity", "damping", "manoeuvring", "rudder", "propulsion"};
+      "hydrostatic", "froude_krylov", "gravity", "damping", "manoeuvring", "rudder", "propulsion",
+      "diffraction"};
   return n;
 }
 
@@ -58,6 +62,14 @@ HullModel::HullModel(const Config& c)
   props_.gm = part.gm_m;
   props_.inertia = hydro_->inertia();
   props_.added_mass = strip_added_mass(g, lc.draft, cg.x(), cg.z(), mass);
+  linear_ = c.str("forces.model") == "linear";
+  if (linear_) {
+    if (auto a = parse_matrix(c.str("linear.a"))) props_.added_mass = *a;
+    const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
+    if (!M.isApprox(M.transpose(), 1e-12) || Eigen::LLT<Matrix6>(M).info() != Eigen::Success) {
+      c.fail("linear.a", "M_RB + A must be symmetric and positive definite");
+    }
+  }
   props_.equilibrium_z = eq.z;
   props_.equilibrium_theta = eq.theta;
   props_.service_speed = c.number("initial.speed_mps");
@@ -73,10 +85,100 @@ HullModel::HullModel(const Config& c)
   const double c33 = kRho * g0 * part.waterplane_area_m2;
   const double c44 = mass * g0 * part.gm_m;
   const double c55 = mass * g0 * part.gml_m;
-  b33_ = 2 * c.number("ship.heave_damping_ratio") * std::sqrt(M(2, 2) * c33);
-  b44_ = 2 * c.number("ship.roll_damping_ratio") * std::sqrt(M(3, 3) * c44);
-  b44q_ = c.number("ship.roll_damping_quadratic") * M(3, 3);
-  b55_ = 2 * c.number("ship.pitch_damping_ratio") * std::sqrt(M(4, 4) * std::max(c55, 0.0));
+  // Heave and pitch: strip-theory wave damping at the natural frequencies (ship_physics.md 3.2),
+  // or the scenario's fractions of critical.
+  const std::string hp_mode = c.str("ship.heave_pitch_damping");
+  const bool ratios =
+      hp_mode == "ratios" ||
+      (hp_mode == "auto" &&
+       (c.is_set("ship.heave_damping_ratio") || c.is_set("ship.pitch_damping_ratio")));
+  heave_pitch_source_ = "ratios";
+  if (!ratios) {
+    const double omega_heave = std::sqrt(c33 / M(2, 2));
+    const double omega_pitch = c55 > 0 ? std::sqrt(c55 / M(4, 4)) : omega_heave;
+    strip_ = strip_wave_damping(g, lc.draft, cg.x(), omega_heave, omega_pitch);
+    if (!(strip_.b33 > 0 && strip_.b55 > 0)) {
+      c.fail("ship.heave_pitch_damping", "strip: the hull has no wet sections; use ratios");
+    }
+    heave_pitch_source_ = "strip";
+  }
+  b33_ = heave_pitch_source_ == "strip"
+             ? strip_.b33
+             : 2 * c.number("ship.heave_damping_ratio") * std::sqrt(M(2, 2) * c33);
+  // Roll damping: the scenario's coefficients, or Ikeda's simplified method (section 3.3).
+  const std::string roll_mode = c.str("ship.roll_damping");
+  const bool coefficients =
+      roll_mode == "coefficients" ||
+      (roll_mode == "auto" &&
+       (c.is_set("ship.roll_damping_ratio") || c.is_set("ship.roll_damping_quadratic")));
+  if (coefficients) {
+    roll_source_ = "coefficients";
+    b44_ = 2 * c.number("ship.roll_damping_ratio") * std::sqrt(M(3, 3) * c44);
+    b44q_ = c.number("ship.roll_damping_quadratic") * M(3, 3);
+  } else {
+    // Main particulars at the loading draft: waterline beam and the fullest section.
+    double beam = 0, mid_area = 0, mid_beam = 0, mid_draft = 0;
+    for (const auto& sec : g.sections) {
+      const SectionAtDraft sd = section_at_draft(sec, lc.draft);
+      beam = std::max(beam, sd.beam);
+      if (sd.area > mid_area) {
+        mid_area = sd.area;
+        mid_beam = sd.beam;
+        mid_draft = sd.draft;
+      }
+    }
+    IkedaInput in;
+    in.lpp = g.lpp;
+    in.beam = beam;
+    in.draft = part.draft_m;
+    in.cb = part.displacement_m3 / (g.lpp * beam * part.draft_m);
+    in.cm = mid_area / (mid_beam * mid_draft);
+    in.og = part.draft_m - lc.kg;  // G below the waterline, positive down
+    in.bk_length = g.bilge_keel_length;
+    in.bk_breadth = g.bilge_keel_breadth;
+    in.omega = std::sqrt(c44 / M(3, 3));  // natural roll frequency
+    in.speed = props_.service_speed;
+    in.rho = kRho;
+    const std::string outside = ikeda_outside_validity(in);
+    const IkedaInput used = outside.empty() ? in : ikeda_clamped(in);
+    roll_source_ = outside.empty() ? "ikeda" : "ikeda (inputs moved into the method's range: " +
+                                                   outside + ")";
+    ikeda_ = simplified_ikeda(used);
+    const LinearQuadraticDamping lq = ikeda_linear_quadratic(used);
+    b44_ = lq.b1;
+    b44q_ = lq.b2;
+  }
+  b55_ = heave_pitch_source_ == "strip"
+             ? strip_.b55
+             : 2 * c.number("ship.pitch_damping_ratio") * std::sqrt(M(4, 4) * std::max(c55, 0.0));
+
+  diffraction_on_ = c.str("forces.diffraction") == "on";
+  diffraction_ = Diffraction(g, lc.draft, cg.x(), cg.z());
+  z_eq_ = eq.z;
+  theta_eq_ = eq.theta;
+  if (linear_) {
+    linear_fk_ = LinearFroudeKrylov(hydro_->mesh(), eq.z, eq.theta);
+    lin_b_.setZero();
+    lin_b_(2, 2) = b33_;
+    lin_b_(3, 3) = b44_;
+    lin_b_(4, 4) = b55_;
+    if (auto b = parse_matrix(c.str("linear.b"))) lin_b_ = *b;
+    // Hydrostatic stiffness in heave, roll and pitch at equilibrium, by central differences of
+    // the calm-water load (buoyancy + weight, body axes).
+    lin_c_.setZero();
+    const double steps[3] = {1e-3, 1e-4, 1e-4};
+    for (int j = 0; j < 3; ++j) {
+      double dz[2] = {0, 0}, dphi[2] = {0, 0}, dth[2] = {0, 0};
+      for (int sgn = 0; sgn < 2; ++sgn) {
+        const double h = (sgn ? -1 : 1) * steps[j];
+        (j == 0 ? dz : j == 1 ? dphi : dth)[sgn] = h;
+      }
+      const Vector6 fp = hydro_->calm_load(eq.z + dz[0], dphi[0], eq.theta + dth[0]);
+      const Vector6 fm = hydro_->calm_load(eq.z + dz[1], dphi[1], eq.theta + dth[1]);
+      for (int i = 0; i < 3; ++i) lin_c_(2 + i, 2 + j) = -(fp(2 + i) - fm(2 + i)) / (2 * steps[j]);
+    }
+    if (auto cc = parse_matrix(c.str("linear.c"))) lin_c_ = *cc;
+  }
 
   const double cb = part.displacement_m3 / (g.lpp * g.beam * part.draft_m);
   clarke_ = clarke_derivatives(g.lpp, g.beam, part.draft_m, cb);
@@ -106,21 +208,38 @@ HullModel::HullModel(const Config& c)
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
 }
 
+void HullModel::set_wave_field(const wave::WaveField& field) {
+  field_ = field;
+  diffraction_.set_wave_field(field_);
+  if (linear_) linear_fk_.set_wave_field(field_);
+}
+
 Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   Pose pose;
   pose.position = y.segment<3>(idx::x);
   pose.phi = y(idx::phi);
   pose.theta = y(idx::theta);
   pose.psi = y(idx::psi);
-  PressureForce pf;
-  pressure_.integrate(field_, t, pose, pf);
   const Eigen::Matrix3d R = body_to_earth(pose.phi, pose.theta, pose.psi);
 
   Breakdown b;
-  b[kHydrostatic] << pf.static_force, pf.static_moment;
-  b[kFroudeKrylov] << pf.wave_force, pf.wave_moment;
-  b[kGravity] << R.transpose() * Eigen::Vector3d(0, 0, props_.mass * wave::kGravity),
-      Eigen::Vector3d::Zero();
+  if (linear_) {
+    // Paper eq. 16: restoring on the deviation from the calm equilibrium; weight and buoyancy
+    // balance there, so neither appears.
+    Vector6 dev = y.segment<6>(idx::eta);
+    dev(2) -= z_eq_;
+    dev(4) -= theta_eq_;
+    b[kHydrostatic] = -lin_c_ * dev;
+    b[kFroudeKrylov] = linear_fk_.force(t, y);
+    b[kGravity].setZero();
+  } else {
+    PressureForce pf;
+    pressure_.integrate(field_, t, pose, pf);
+    b[kHydrostatic] << pf.static_force, pf.static_moment;
+    b[kFroudeKrylov] << pf.wave_force, pf.wave_moment;
+    b[kGravity] << R.transpose() * Eigen::Vector3d(0, 0, props_.mass * wave::kGravity),
+        Eigen::Vector3d::Zero();
+  }
 
   // Relative velocity through the water (current in body axes).
   Vector6 nu_r = y.segment<6>(idx::nu);
@@ -129,10 +248,19 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
                                       0.0);
   nu_r.head<3>() -= R.transpose() * current_earth;
 
-  b[kDamping].setZero();
-  b[kDamping](2) = -b33_ * nu_r(2);
-  b[kDamping](3) = -b44_ * nu_r(3) - b44q_ * nu_r(3) * std::abs(nu_r(3));
-  b[kDamping](4) = -b55_ * nu_r(4);
+  if (linear_) {
+    b[kDamping] = -lin_b_ * nu_r;
+  } else {
+    b[kDamping].setZero();
+    b[kDamping](2) = -b33_ * nu_r(2);
+    b[kDamping](3) = -b44_ * nu_r(3) - b44q_ * nu_r(3) * std::abs(nu_r(3));
+    b[kDamping](4) = -b55_ * nu_r(4);
+  }
+  if (diffraction_on_) {
+    b[kDiffraction] = diffraction_.force(t, y, nu_r(0));
+  } else {
+    b[kDiffraction].setZero();
+  }
   b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
                     cross_flow_force(cross_flow_, nu_r(1), nu_r(5), kRho);
   b[kRudder] = rudder_force(rudder_, nu_r, y(idx::delta), kRho);

@@ -2,8 +2,8 @@
 # (no LCM).
 add_library(shipsim_integrator integrator.cpp butcher_tableaux.cpp explicit_rk.cpp implicit_rk.cpp
   jacobian.cpp rosenbrock.cpp order_conditions.cpp initial_step.cpp
-  sundials.cpp methods.cpp
-  ship_dynamics.cpp simulation.cpp)
+  sundials.cpp methods.cpp auto_switching.cpp
+  ship_dynamics.cpp simulation.cpp realtime_pacer.cpp)
 target_include_directories(shipsim_integrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_integrator PUBLIC shipsim_common PRIVATE shipsim_warnings)
 # The standard ODE test problems (HIRES, VDPOL, OREGO, ..., a 1-DOF ship roll) and the SUNDIALS
@@ -26,3 +26,13 @@ target_link_libraries(shipsim-run PRIVATE shipsim_integrator shipsim_hull shipsi
 # Integrates one standard test problem with one method and prints the end state and statistics.
 add_executable(shipsim-ode tools/ode_main.cpp)
 target_link_libraries(shipsim-ode PRIVATE shipsim_integrator shipsim_warnings)
+
+# shipsim-study: the paper's method comparison from runs' logs (study/; the analysis has no LCM
+# network in it, it reads logs).
+add_library(shipsim_study study/study.cpp study/study_report.cpp)
+target_include_directories(shipsim_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
+target_link_libraries(shipsim_study PUBLIC shipsim_logger PRIVATE shipsim_warnings)
+add_executable(shipsim-study study/main.cpp)
+target_compile_definitions(shipsim-study PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shipsim-study PRIVATE shipsim_study shipsim_integrator shipsim_warnings)
+add_dependencies(shipsim-study shipsim-run)

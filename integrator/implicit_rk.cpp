@@ -121,6 +121,10 @@ ImplicitRungeKutta::Newton ImplicitRungeKutta::converged(int k, double dnorm, do
     eta_ = theta / (1 - theta);
   }
   dnorm_prev = dnorm;
+  // One update is accepted on the carried-over rate only with a Jacobian formed at this step: with
+  // a reused one the rate may be stale (stiffness that falls within the step, e.g. problem
+  // stiffness-pulse, gave wrong steps whose RADAU5 estimate, filtered by the old J, looked fine).
+  if (k == 0 && !jacobian_fresh_ && dnorm >= 1e-14) return Newton::kContinue;
   return (eta_ * dnorm <= kappa || dnorm < 1e-14) ? Newton::kConverged : Newton::kContinue;
 }
 

@@ -96,6 +96,18 @@ void Integrator::apply_stiffness_tests(double t) {
   }
 }
 
+const char* to_string(SwitchRecord::Reason r) {
+  switch (r) {
+    case SwitchRecord::Reason::kEigen: return "eigen";
+    case SwitchRecord::Reason::kBeta: return "beta";
+    case SwitchRecord::Reason::kEigenAndBeta: return "eigen+beta";
+    case SwitchRecord::Reason::kUnstableStep: return "unstable-step";
+    case SwitchRecord::Reason::kFailedStep: return "failed-step";
+    case SwitchRecord::Reason::kStabilityMargin: return "stability-margin";
+  }
+  return "?";
+}
+
 void Integrator::reset_history() {
   err_old_ = 1e-4;
   do_reset_history();
@@ -165,10 +177,12 @@ bool Integrator::do_advance(double t_out, const StopCondition& stop) {
   }
   // Adaptive: PI control as in Hairer's dopri5.f (beta = 0.04, exponent 1/q - 0.75 beta), which
   // keeps the Higham-Hall pair SC-stable on its whole boundary (integrators.md 3.5).
-  const double q = static_cast<double>(error_order() + 1);
-  const double beta = 0.04, alpha = 1.0 / q - 0.75 * beta, safety = 0.9;
+  const double beta = 0.04, safety = 0.9;
   const double h_min = 1e-12 * std::max(1.0, std::abs(t_out));
   while (t_ < t_out) {
+    // Per step: method auto changes its error estimator (and so q) when it switches.
+    const double q = static_cast<double>(error_order() + 1);
+    const double alpha = 1.0 / q - 0.75 * beta;
     double h = std::min(h_, t_out - t_);
     const bool last = h >= t_out - t_ - 1e-12 * std::max(1.0, std::abs(t_out));
     if (h < h_min) throw IntegrationError("step size underflow" + at_time(name(), t_, h));
@@ -189,6 +203,7 @@ bool Integrator::do_advance(double t_out, const StopCondition& stop) {
       const double h_next = h * std::clamp(fac, 0.2, 10.0);
       // Keep the controller's step when this one was only clipped to land on t_out.
       h_ = last ? std::max(h_, h_next) : h_next;
+      if (revise_next_step(h, h_)) err_old_ = 1e-4;
       if (stop && stop(t_, y_)) return false;
     } else {
       ++stats_.rejected_steps;

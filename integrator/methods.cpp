@@ -12,6 +12,7 @@ struct Registry {
     register_implicit_methods(methods);
     register_rosenbrock_methods(methods);
     register_sundials_methods(methods, prefixes);
+    register_auto_methods(methods, prefixes);  // last: its pairs name methods registered above
     for (const auto& m : methods) names.push_back(m.name);
   }
 };

@@ -1,11 +1,14 @@
 #include "shipsim/simulation.hpp"
 
 #include "shipsim/method_registry.hpp"
+#include "shipsim/realtime_pacer.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 namespace shipsim {
 
@@ -27,6 +30,7 @@ RunSettings RunSettings::from_config(const Config& c) {
   s.t_end = c.number("integrator.t_end");
   s.output_dt = c.number("integrator.output_dt");
   s.capsize_roll = deg2rad(c.number("run.capsize_roll_deg"));
+  s.realtime_factor = c.number("run.realtime_factor");
   s.solver.iteration = c.str("integrator.iteration") == "functional"
                            ? ode::SolverOptions::Iteration::kFunctional
                            : ode::SolverOptions::Iteration::kNewton;
@@ -34,11 +38,19 @@ RunSettings RunSettings::from_config(const Config& c) {
   s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
   s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
   s.solver.dopri_counting = c.str("integrator.stiffness_counting") == "dopri";
+  const std::string tests = c.str("integrator.auto_tests");
+  s.solver.auto_tests = tests == "beta"     ? ode::SolverOptions::AutoTests::kBeta
+                        : tests == "either" ? ode::SolverOptions::AutoTests::kEither
+                        : tests == "both"   ? ode::SolverOptions::AutoTests::kBoth
+                                            : ode::SolverOptions::AutoTests::kEigen;
+  s.solver.auto_persistence = static_cast<int>(c.integer("integrator.auto_persistence"));
+  s.solver.auto_return_steps = static_cast<int>(c.integer("integrator.auto_return_steps"));
+  s.solver.auto_return_fraction = c.number("integrator.auto_return_fraction");
   auto integ = ode::make_integrator(s.method);
   if (!integ) {
     std::string names;
     for (const auto& n : ode::method_names()) names += (names.empty() ? "" : ", ") + n;
-    for (const auto& p : ode::method_prefixes()) names += ", " + p.prefix + "<TABLE>";
+    for (const auto& p : ode::method_prefixes()) names += ", " + p.prefix + p.placeholder;
     c.fail("integrator.method", "unknown method (allowed: " + names + ")");
   }
   if (s.fixed && !integ->supports_fixed_step()) {
@@ -71,6 +83,10 @@ StateVector initial_state(const Config& c, const HullProperties& p) {
   return y;
 }
 
+void RudderSource::idle_until(std::chrono::steady_clock::time_point t) {
+  std::this_thread::sleep_until(t);
+}
+
 RunResult run_simulation(const RunSettings& s, const Config& config, const HullProperties& props,
                          ForceSource& forces, RudderSource& rudder, Recorder& recorder) {
   RunResult result;
@@ -90,10 +106,20 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
   std::int64_t eigen_steps = 0, beta_steps = 0;
+  std::size_t switches_reported = 0;
   auto last_wall = wall0;
   StateSample sample;
   sample.y = y0;
   sample.t = s.t0;
+  // Real-time mode: the schedule starts when the first command is in hand (after the wait for the
+  // answer to state 0, which may be re-sent); waits between instants go through the rudder source,
+  // so a transport can handle its traffic meanwhile.
+  std::optional<RealtimePacer> pacer;
+  if (s.realtime_factor > 0) {
+    pacer.emplace(s.realtime_factor,
+                  RealtimePacer::WallClock{[] { return Clock::now(); },
+                                           [&rudder](Clock::time_point t) { rudder.idle_until(t); }});
+  }
   const auto capsized = [&](double, const ode::Vec& y) {
     return std::abs(y(idx::phi)) > s.capsize_roll;
   };
@@ -103,6 +129,10 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       sample.seq = k;
       sample.t = integ->time();
       sample.y = integ->state();
+      if (pacer && pacer->started()) {
+        pacer->sleep_until_due(sample.t);
+        last_wall = Clock::now();  // wall_step_s: the interval's computation, not the pacing wait
+      }
       recorder.state(sample);
       if (sample.t >= s.t_end - 1e-9) {
         recorder.event({RunEvent::kEnd, true, sample.t, "integrator",
@@ -110,7 +140,16 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
         break;
       }
       node = "autopilot";
-      const double delta_c = rudder.command(sample);
+      double delta_c = 0;
+      std::int64_t rudder_seq = k;
+      if (pacer && pacer->started()) {
+        const RudderSource::Answer a = rudder.latest_command(sample);
+        delta_c = a.command;
+        rudder_seq = a.seq;
+      } else {
+        delta_c = rudder.command(sample);  // lock-step, and the first instant in real time
+        if (pacer) pacer->start(sample.t);
+      }
       if (!std::isfinite(delta_c)) throw NodeError("autopilot", "non-finite rudder command");
       node = "integrator";
       dynamics.set_rudder_command(delta_c);
@@ -120,6 +159,13 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       sample.rudder_cmd = delta_c;
       const auto now = Clock::now();
       IntervalStats st;
+      if (pacer) {
+        st.late_s = pacer->finish_interval(t_next);
+        st.realtime_factor = pacer->factor();
+        st.overruns = pacer->overruns();
+        st.worst_overrun_s = pacer->worst_overrun_s();
+      }
+      st.rudder_seq = rudder_seq;
       st.seq = k;
       st.t = integ->time();
       st.stats = &integ->stats();
@@ -133,6 +179,17 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       beta_steps = integ->stats().stiff_beta_steps;
       last_wall = now;
       recorder.stats(st);
+      // Method auto: one event per switch of this interval, in order.
+      const auto& log = integ->stats().switch_log;
+      for (; switches_reported < log.size(); ++switches_reported) {
+        const ode::SwitchRecord& w = log[switches_reported];
+        std::ostringstream msg;
+        msg.precision(10);
+        msg << "auto: switched to its " << (w.to_implicit ? "implicit" : "explicit")
+            << " method at t = " << w.t << " s (" << ode::to_string(w.reason)
+            << ", h|lambda| = " << w.h_lambda << ")";
+        recorder.event({RunEvent::kStiffness, false, w.t, "integrator", msg.str()});
+      }
       if (!reached) {
         // Capsize: locate the crossing of |roll| by linear interpolation between the two steps.
         const double p0 = std::abs(integ->previous_state()(idx::phi));
@@ -144,6 +201,7 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
         sample.seq = k + 1;
         sample.t = integ->time();
         sample.y = integ->state();
+        if (pacer) pacer->sleep_until_due(sample.t);
         recorder.state(sample);
         std::ostringstream msg;
         msg.precision(10);

@@ -624,7 +624,8 @@ void register_sundials_methods(std::vector<MethodEntry>& out, std::vector<Method
   prefixes.push_back({"arkode:",
                       "SUNDIALS ARKODE with a built-in table, e.g. arkode:ARKODE_DORMAND_PRINCE_7_4_5 "
                       "(ERKStep) or arkode:ARKODE_SDIRK_5_3_4 (ARKStep, dense Newton)",
-                      [](const std::string& rest) { return make_arkode_integrator(rest); }});
+                      [](const std::string& rest) { return make_arkode_integrator(rest); },
+                      "<TABLE>"});
 }
 
 }  // namespace shipsim::ode

@@ -323,6 +323,55 @@ class ShipRoll final : public PointwiseProblem {
   double m0_, omega_, phi0_, p0_, phi_v_, b1_, b2_;
 };
 
+// Stiffness that comes and goes on a known schedule: y' = lambda(t) (y - cos t) - sin t, y(0) = 2,
+// with lambda(t) = -1 + (lambda_s + 1) s(t): s = 0 up to t = 3, a sin^2 ramp to 1 over 0.5, 1 up to
+// t = 6, a cos^2 ramp back to 0 over 0.5 (lambda is C^1). Exact: y = cos t + exp(L(t)) with
+// L = integral of lambda = -t + (lambda_s + 1) S(t), S = integral of s, in closed form; the
+// transient e^L dies in the stiff window. |lambda| = 1 outside [3, 6.5], |lambda_s| (default 1e4)
+// on [3.5, 6]. For method `auto`: the switch to implicit and back has a place to be tested.
+class StiffnessPulse final : public PointwiseProblem {
+ public:
+  explicit StiffnessPulse(double lambda_s) : ls_(lambda_s) {}
+  std::string name() const override { return "stiffness-pulse"; }
+  int size() const override { return 1; }
+  Vec initial_state() const override { return vec({2.0}); }
+  double t_end() const override { return 10.0; }
+  std::optional<Vec> reference(double t) const override {
+    return vec({std::cos(t) + std::exp(-t + (ls_ + 1) * S(t))});
+  }
+  std::string reference_source() const override { return "exact: cos t + exp(L(t))"; }
+  void jacobian(double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Mat> J) override {
+    J(0, 0) = lambda(t);
+  }
+  static constexpr double kOn = 3.0, kOff = 6.0, kRamp = 0.5;
+  static double s(double t) {
+    constexpr double w = 3.14159265358979323846 / (2 * kRamp);
+    if (t < kOn || t >= kOff + kRamp) return 0.0;
+    if (t < kOn + kRamp) return std::pow(std::sin(w * (t - kOn)), 2);
+    if (t < kOff) return 1.0;
+    return std::pow(std::cos(w * (t - kOff)), 2);
+  }
+  static double S(double t) {
+    constexpr double w = 3.14159265358979323846 / (2 * kRamp);
+    if (t < kOn) return 0.0;
+    if (t < kOn + kRamp) return (t - kOn) / 2 - std::sin(2 * w * (t - kOn)) / (4 * w);
+    if (t < kOff) return kRamp / 2 + (t - kOn - kRamp);
+    if (t < kOff + kRamp) {
+      return kRamp / 2 + (kOff - kOn - kRamp) + (t - kOff) / 2 + std::sin(2 * w * (t - kOff)) / (4 * w);
+    }
+    return kOff - kOn;
+  }
+  double lambda(double t) const { return -1.0 + (ls_ + 1) * s(t); }
+
+ protected:
+  void f(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> dy) const override {
+    dy(0) = lambda(t) * (y(0) - std::cos(t)) - std::sin(t);
+  }
+
+ private:
+  double ls_;
+};
+
 void reject(bool set, const char* option, const std::string& problem, const char* takers) {
   if (set) {
     throw std::invalid_argument(std::string(option) + " does not apply to problem '" + problem +
@@ -335,7 +384,7 @@ void reject(bool set, const char* option, const std::string& problem, const char
 const std::vector<std::string>& problem_names() {
   static const std::vector<std::string> names = {"linear", "prothero-robinson", "vdpol", "hires",
                                                  "orego", "rober", "brusselator", "arenstorf",
-                                                 "ship-roll"};
+                                                 "ship-roll", "stiffness-pulse"};
   return names;
 }
 
@@ -345,8 +394,8 @@ std::unique_ptr<TestProblem> make_problem(const std::string& name, const Problem
   if (!known) return nullptr;
   const bool roll = o.roll_m0 || o.roll_omega || o.roll_phi0 || o.roll_p0 || o.roll_phi_v ||
                     o.roll_zeta || o.roll_b2;
-  if (name != "linear" && name != "prothero-robinson") {
-    reject(o.lambda.has_value(), "--lambda", name, "linear, prothero-robinson");
+  if (name != "linear" && name != "prothero-robinson" && name != "stiffness-pulse") {
+    reject(o.lambda.has_value(), "--lambda", name, "linear, prothero-robinson, stiffness-pulse");
   }
   if (name != "vdpol") reject(o.mu.has_value(), "--mu", name, "vdpol");
   if (name != "ship-roll") reject(roll, "the --roll-* options", name, "ship-roll");
@@ -361,6 +410,7 @@ std::unique_ptr<TestProblem> make_problem(const std::string& name, const Problem
   if (name == "rober") return std::make_unique<Rober>();
   if (name == "brusselator") return std::make_unique<Brusselator>();
   if (name == "arenstorf") return std::make_unique<Arenstorf>();
+  if (name == "stiffness-pulse") return std::make_unique<StiffnessPulse>(o.lambda.value_or(-1e4));
   return std::make_unique<ShipRoll>(o);
 }
 

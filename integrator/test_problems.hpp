@@ -28,7 +28,7 @@ class TestProblem : public Problem {
 // Parameters a problem may take; an unset one keeps the problem's default. Setting one that the
 // problem does not use is an error (make_problem throws std::invalid_argument).
 struct ProblemOptions {
-  std::optional<double> lambda;  // linear, prothero-robinson
+  std::optional<double> lambda;  // linear, prothero-robinson, stiffness-pulse (its stiff plateau)
   std::optional<double> mu;      // vdpol
   // ship-roll (see ShipRoll in test_problems.cpp for the model and defaults)
   std::optional<double> roll_m0;     // excitation amplitude [N m]

@@ -1,7 +1,10 @@
 # shipsim_logger: reading logs by fingerprint, summaries, CSV, and writing logs (shipsim-run).
-add_library(shipsim_logger log_reader.cpp)
+add_library(shipsim_logger log_reader.cpp compare.cpp)
 target_include_directories(shipsim_logger PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_logger PUBLIC shipsim_common shipsim_lcmtypes PRIVATE shipsim_warnings)
+# The wire check (header-only) guards every decode of a logged message.
+target_include_directories(shipsim_logger PRIVATE ${PROJECT_SOURCE_DIR}/common/lcm)
 
-add_executable(shipsim-log main.cpp)
-target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_warnings)
+# follow.cpp listens to a live network, so it goes into the tool, not the library.
+add_executable(shipsim-log main.cpp follow.cpp)
+target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_lcm shipsim_warnings)

@@ -1,5 +1,6 @@
 #include "shipsim/log_reader.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
+#include "wire_check.hpp"
 
 namespace shipsim::logs {
 
@@ -40,9 +42,11 @@ void for_each_event(const std::string& path, const std::function<void(const RawE
 
 namespace {
 
+// The wire check first: lcm-gen's decoder allocates whatever a forged length says (wire_check.hpp),
+// and a log holds whatever was published on the run's channels.
 template <class Msg>
 bool decode(const RawEvent& e, Msg& m) {
-  return fingerprint(e.data, e.size) == Msg::getHash() &&
+  return wire::check<Msg>(e.data, e.size) == wire::Verdict::kOk &&
          m.decode(e.data, 0, static_cast<int>(e.size)) >= 0;
 }
 
@@ -66,6 +70,8 @@ struct SeqTracker {
 Summary summarize(const std::string& path) {
   Summary s;
   SeqTracker seqs;
+  std::vector<std::string> autopilots;
+  std::map<std::int64_t, std::int64_t> command_age;  // per interval seq (a repeat counts once)
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -96,15 +102,19 @@ Summary summarize(const std::string& path) {
     } else if (decode(e, ss)) {
       seqs.add(e.channel, ss.seq);
       if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
+      command_age[ss.seq] = ss.seq - ss.rudder_seq;
     } else if (decode(e, ev)) {
       seqs.add(e.channel, ev.seq);
-      if (ev.final) s.final_event = ev;
+      if (ev.ends_run) s.final_event = ev;
     } else if (decode(e, rq)) {
       seqs.add(e.channel + "#" + std::to_string(rq.client_id), rq.request_id);
     } else if (decode(e, rp)) {
       seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
     } else if (decode(e, rc)) {
       seqs.add(e.channel, rc.seq);
+      if (std::find(autopilots.begin(), autopilots.end(), rc.autopilot) == autopilots.end()) {
+        autopilots.push_back(rc.autopilot);
+      }
     } else if (decode(e, wf)) {
       seqs.add(e.channel, wf.seq);
     } else if (decode(e, hp)) {
@@ -114,6 +124,7 @@ Summary summarize(const std::string& path) {
     }
   });
   s.seq_gaps = seqs.gaps();
+  for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
   if (s.run_info) {
     s.scenario = s.run_info->scenario;
@@ -135,6 +146,20 @@ Summary summarize(const std::string& path) {
     s.force_round_trips = s.last_stats->force_calls;
   }
   if (s.final_state && s.wall_s > 0) s.realtime_factor = s.final_state->t_s / s.wall_s;
+  if (s.last_stats && s.last_stats->realtime_factor > 0) {
+    // Counters are cumulative, so the last interval's stats hold them even if some were lost.
+    Summary::Realtime r;
+    r.factor = s.last_stats->realtime_factor;
+    r.intervals = s.last_stats->seq + 1;
+    r.overruns = s.last_stats->overruns;
+    r.fraction_on_time =
+        r.intervals > 0 ? 1.0 - static_cast<double>(r.overruns) / static_cast<double>(r.intervals) : 0.0;
+    r.worst_overrun_s = s.last_stats->worst_overrun_s;
+    double sum = 0;
+    for (const auto& [seq, age] : command_age) sum += static_cast<double>(age);
+    r.mean_command_age = command_age.empty() ? 0.0 : sum / static_cast<double>(command_age.size());
+    s.realtime = r;
+  }
   return s;
 }
 
@@ -144,6 +169,7 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("scenario").value(s.scenario);
   j.key("method").value(s.method);
   j.key("transport").value(s.transport);
+  j.key("autopilot").value(s.autopilot);
   j.key("t_end_s").value(s.t_end_s);
   j.key("final_state");
   if (s.final_state) {
@@ -202,6 +228,19 @@ void write_json(const Summary& s, std::ostream& out) {
   j.end_object();
   j.key("unknown_messages").value(s.unknown_messages);
   j.key("bad_messages").value(s.bad_messages);
+  j.key("realtime");
+  if (s.realtime) {
+    j.begin_object();
+    j.key("factor").value(s.realtime->factor);
+    j.key("intervals").value(s.realtime->intervals);
+    j.key("overruns").value(s.realtime->overruns);
+    j.key("fraction_on_time").value(s.realtime->fraction_on_time);
+    j.key("worst_overrun_s").value(s.realtime->worst_overrun_s);
+    j.key("mean_command_age_intervals").value(s.realtime->mean_command_age);
+    j.end_object();
+  } else {
+    j.null();
+  }
   j.end_object();
   out << "\n";
 }
@@ -210,6 +249,7 @@ void write_text(const Summary& s, std::ostream& out) {
   char buf[256];
   out << "scenario    " << s.scenario << " (" << s.transport << ", method " << s.method << ")\n";
   if (s.run_info) out << "software    shipsim " << s.run_info->version << ", seed " << s.run_info->seed << "\n";
+  if (!s.autopilot.empty()) out << "autopilot   " << s.autopilot << "\n";
   if (s.final_state) {
     std::snprintf(buf, sizeof buf, "simulated   %.3f s of %.3f s in %.3f s wall (%.1fx real time)\n",
                   s.final_state->t_s, s.t_end_s, s.wall_s, s.realtime_factor);
@@ -232,6 +272,15 @@ void write_text(const Summary& s, std::ostream& out) {
     out << "capsize     none\n";
   }
   if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
+  if (s.realtime) {
+    const auto& r = *s.realtime;
+    std::snprintf(buf, sizeof buf,
+                  "real time   factor %g requested: %lld intervals, %lld overruns (%.1f %% on time), "
+                  "worst overrun %.6f s; command %.2f intervals old on average\n",
+                  r.factor, static_cast<long long>(r.intervals), static_cast<long long>(r.overruns),
+                  100.0 * r.fraction_on_time, r.worst_overrun_s, r.mean_command_age);
+    out << buf;
+  }
   out << "force calls " << s.force_round_trips << "\n";
   if (s.last_stats) {
     const auto& st = *s.last_stats;
@@ -260,62 +309,264 @@ void write_text(const Summary& s, std::ostream& out) {
   }
 }
 
+namespace {
+
+void csv_text(std::ostream& out, const std::string& v) {
+  out << '"';
+  for (char c : v) {
+    if (c == '"') out << '"';
+    out << c;
+  }
+  out << '"';
+}
+
+}  // namespace
+
 void write_csv(const std::string& path, const std::string& channel, std::ostream& out) {
   auto num = [&](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     out << buf;
   };
+  auto sep_num = [&](double v) {
+    out << ',';
+    num(v);
+  };
   bool header = false;
+  // One table, one type: the first tabulable message's. Anything else published on the channel
+  // (garbage of another type, say) is not a row of it.
+  std::int64_t table_fp = 0;
   for_each_event(path, [&](const RawEvent& e) {
     if (e.channel != channel) return;
+    if (header && fingerprint(e.data, e.size) != table_fp) return;
+    // The first message type seen on the channel makes the table; its header is written once.
+    const auto begin_table = [&](const char* columns) {
+      if (header) return;
+      out << columns << '\n';
+      header = true;
+      table_fp = fingerprint(e.data, e.size);
+    };
     ship_state_t st;
     solver_stats_t ss;
+    rudder_cmd_t rc;
+    event_t ev;
     if (decode(e, st)) {
-      if (!header) {
-        out << "seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
-               "r_radps,rudder_rad,rudder_cmd_rad\n";
-        header = true;
-      }
+      begin_table("seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
+                  "r_radps,rudder_rad,rudder_cmd_rad");
       out << st.seq << ',';
       num(st.t_s);
-      for (double v : st.eta) { out << ','; num(v); }
-      for (double v : st.nu) { out << ','; num(v); }
-      out << ',';
-      num(st.rudder_rad);
-      out << ',';
-      num(st.rudder_cmd_rad);
+      for (double v : st.eta) sep_num(v);
+      for (double v : st.nu) sep_num(v);
+      sep_num(st.rudder_rad);
+      sep_num(st.rudder_cmd_rad);
       out << '\n';
     } else if (decode(e, ss)) {
-      if (!header) {
-        out << "seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"
-               "lu_decompositions,newton_iterations,mean_convergence_rate,error_norm,h_lambda,"
-               "stiff_eigen,stiff_beta,wall_step_s,wall_total_s\n";
-        header = true;
-      }
+      begin_table("seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"
+                  "lu_decompositions,newton_iterations,mean_convergence_rate,error_norm,h_lambda,"
+                  "stiff_eigen,stiff_beta,stiff_eigen_steps,stiff_beta_steps,"
+                  "stiff_eigen_first_t_s,stiff_beta_first_t_s,max_h_lambda,method_active,switches,"
+                  "implicit_steps,last_switch_t_s,last_switch_to,last_switch_test,rudder_seq,"
+                  "realtime_factor,late_s,overruns,worst_overrun_s,wall_step_s,wall_total_s");
       out << ss.seq << ',';
       num(static_cast<double>(ss.utime) * 1e-6);
-      out << ',' << ss.method << ',';
-      num(ss.h_s);
+      out << ',' << ss.method;
+      sep_num(ss.h_s);
       out << ',' << ss.steps << ',' << ss.rejected_steps << ',' << ss.f_evals << ','
           << ss.force_calls << ',' << ss.jacobian_evals << ',' << ss.lu_decompositions << ','
-          << ss.newton_iterations << ',';
-      num(ss.mean_convergence_rate);
+          << ss.newton_iterations;
+      sep_num(ss.mean_convergence_rate);
+      sep_num(ss.error_norm);
+      sep_num(ss.h_lambda);
+      out << ',' << int(ss.stiff_eigen) << ',' << int(ss.stiff_beta) << ',' << ss.stiff_eigen_steps
+          << ',' << ss.stiff_beta_steps;
+      sep_num(ss.stiff_eigen_first_t_s);
+      sep_num(ss.stiff_beta_first_t_s);
+      sep_num(ss.max_h_lambda);
+      out << ',' << int(ss.method_active) << ',' << ss.switches << ',' << ss.implicit_steps;
+      sep_num(ss.last_switch_t_s);
+      out << ',' << int(ss.last_switch_to) << ',';
+      csv_text(out, ss.last_switch_test);
+      out << ',' << ss.rudder_seq;
+      sep_num(ss.realtime_factor);
+      sep_num(ss.late_s);
+      out << ',' << ss.overruns;
+      sep_num(ss.worst_overrun_s);
+      sep_num(ss.wall_step_s);
+      sep_num(ss.wall_total_s);
+      out << '\n';
+    } else if (decode(e, rc)) {
+      begin_table("seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot");
+      out << rc.seq << ',';
+      num(static_cast<double>(rc.utime) * 1e-6);
+      sep_num(rc.rudder_cmd_rad);
+      sep_num(rc.heading_ref_rad);
       out << ',';
-      num(ss.error_norm);
+      csv_text(out, rc.autopilot);
+      out << '\n';
+    } else if (decode(e, ev)) {
+      begin_table("seq,t_s,kind,ends_run,node,message");
+      out << ev.seq << ',';
+      num(ev.t_s);
+      out << ',' << int(ev.kind) << ',' << int(ev.ends_run) << ',';
+      csv_text(out, ev.node);
       out << ',';
-      num(ss.h_lambda);
-      out << ',' << int(ss.stiff_eigen) << ',' << int(ss.stiff_beta) << ',';
-      num(ss.wall_step_s);
-      out << ',';
-      num(ss.wall_total_s);
+      csv_text(out, ev.message);
       out << '\n';
     }
   });
   if (!header) {
     throw std::invalid_argument("no tabulable messages on channel '" + channel +
-                                "' (supported: SHIPSIM_STATE, SHIPSIM_SOLVER_STATS)");
+                                "' (supported: SHIPSIM_STATE, SHIPSIM_SOLVER_STATS, "
+                                "SHIPSIM_RUDDER_CMD, SHIPSIM_EVENT)");
   }
+}
+
+std::optional<run_info_t> read_run_info(const std::string& path) {
+  std::optional<run_info_t> out;
+  for_each_event(path, [&](const RawEvent& e) {
+    run_info_t ri;
+    if (!out && decode(e, ri)) out = ri;
+  });
+  return out;
+}
+
+std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
+  std::map<std::string, std::set<std::int64_t>> seen;
+  std::map<std::string, ChannelSeq> out;
+  for_each_event(path, [&](const RawEvent& e) {
+    std::string key = e.channel;
+    std::optional<std::int64_t> n;
+    ship_state_t st;
+    solver_stats_t ss;
+    event_t ev;
+    force_request_t rq;
+    force_reply_t rp;
+    rudder_cmd_t rc;
+    wave_field_t wf;
+    hull_properties_t hp;
+    run_info_t ri;
+    if (decode(e, st)) {
+      n = st.seq;
+    } else if (decode(e, ss)) {
+      n = ss.seq;
+    } else if (decode(e, ev)) {
+      n = ev.seq;
+    } else if (decode(e, rq)) {
+      key += "#" + std::to_string(rq.client_id);
+      n = rq.request_id;
+    } else if (decode(e, rp)) {
+      key += "#" + std::to_string(rp.client_id);
+      n = rp.request_id;
+    } else if (decode(e, rc)) {
+      n = rc.seq;
+    } else if (decode(e, wf)) {
+      n = wf.seq;
+    } else if (decode(e, hp)) {
+      n = hp.seq;
+    } else if (decode(e, ri)) {
+      n = ri.seq;
+    }
+    ChannelSeq& c = out[key];
+    ++c.messages;
+    if (!n) return;
+    c.numbered = true;
+    if (!seen[key].insert(*n).second) ++c.repeats;
+  });
+  for (auto& [key, c] : out) {
+    const auto it = seen.find(key);
+    if (it == seen.end() || it->second.empty()) continue;
+    const auto& s = it->second;
+    c.first = *s.begin();
+    c.last = *s.rbegin();
+    std::int64_t prev = c.first;
+    for (std::int64_t v : s) {
+      if (v > prev + 1) {
+        c.ranges.emplace_back(prev + 1, v - 1);
+        c.missing += v - prev - 1;
+      }
+      prev = v;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+struct SignalDef {
+  const char* name;
+  const char* unit;
+  double (*get)(const ship_state_t&);
+};
+
+const std::vector<SignalDef>& signal_defs() {
+  static const std::vector<SignalDef> d = {
+      {"x", "m", [](const ship_state_t& s) { return s.eta[0]; }},
+      {"y", "m", [](const ship_state_t& s) { return s.eta[1]; }},
+      {"z", "m", [](const ship_state_t& s) { return s.eta[2]; }},
+      {"roll", "rad", [](const ship_state_t& s) { return s.eta[3]; }},
+      {"pitch", "rad", [](const ship_state_t& s) { return s.eta[4]; }},
+      {"yaw", "rad", [](const ship_state_t& s) { return s.eta[5]; }},
+      {"surge", "m/s", [](const ship_state_t& s) { return s.nu[0]; }},
+      {"sway", "m/s", [](const ship_state_t& s) { return s.nu[1]; }},
+      {"heave_velocity", "m/s", [](const ship_state_t& s) { return s.nu[2]; }},
+      {"roll_rate", "rad/s", [](const ship_state_t& s) { return s.nu[3]; }},
+      {"pitch_rate", "rad/s", [](const ship_state_t& s) { return s.nu[4]; }},
+      {"yaw_rate", "rad/s", [](const ship_state_t& s) { return s.nu[5]; }},
+      {"rudder", "rad", [](const ship_state_t& s) { return s.rudder_rad; }},
+      {"rudder_cmd", "rad", [](const ship_state_t& s) { return s.rudder_cmd_rad; }},
+      {"wave_elevation", "m", [](const ship_state_t& s) { return s.wave_elevation_m; }},
+  };
+  return d;
+}
+
+const SignalDef* find_signal(const std::string& name) {
+  for (const auto& d : signal_defs()) {
+    if (name == d.name) return &d;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const std::vector<std::string>& signal_names() {
+  static const std::vector<std::string> n = [] {
+    std::vector<std::string> v;
+    for (const auto& d : signal_defs()) v.emplace_back(d.name);
+    return v;
+  }();
+  return n;
+}
+
+bool is_angle_signal(const std::string& name) {
+  const SignalDef* d = find_signal(name);
+  return d && std::string(d->unit) == "rad";
+}
+
+std::string signal_unit(const std::string& name) {
+  const SignalDef* d = find_signal(name);
+  return d ? d->unit : "";
+}
+
+TimeSeries read_signal(const std::string& path, const std::string& name) {
+  const SignalDef* d = find_signal(name);
+  if (!d) {
+    std::string allowed;
+    for (const auto& n : signal_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown signal '" + name + "' (allowed: " + allowed + ")");
+  }
+  std::map<std::int64_t, std::pair<double, double>> by_seq;  // seq -> (t, value); first one wins
+  for_each_event(path, [&](const RawEvent& e) {
+    ship_state_t st;
+    if (decode(e, st) && std::isfinite(st.t_s)) by_seq.try_emplace(st.seq, st.t_s, d->get(st));
+  });
+  TimeSeries s;
+  for (const auto& [seq, tv] : by_seq) {
+    if (!s.t.empty() && !(tv.first > s.t.back())) continue;  // not later than the previous state
+    s.t.push_back(tv.first);
+    s.v.push_back(tv.second);
+  }
+  if (s.t.empty()) throw std::invalid_argument(path + ": no ship states in the log");
+  return s;
 }
 
 struct LogWriter::Impl {

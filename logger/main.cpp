@@ -1,52 +1,353 @@
 // shipsim-log: reads any shipsim log (by message fingerprint).
-//   shipsim-log summary LOG [--json]     run info, times, final state, max |roll|, capsize, counts, gaps
-//   shipsim-log csv LOG --channel NAME    one channel as CSV with a header of names and units
+//   shipsim-log summary LOG [--json]       run info, times, final state, max |roll|, capsize, counts, gaps
+//   shipsim-log csv LOG --channel NAME      one channel as CSV with a header of names and units
+//   shipsim-log info LOG                    the run's resolved configuration as a scenario file
+//   shipsim-log gaps LOG                    sequence numbers per channel: missing ones, repeats
+//   shipsim-log compare A REF [--signals roll,yaw_rate] [--dt S]
+//                                           the paper's Table 1 measure of A against REF
+//   shipsim-log plot LOG --out DIR          PNG figures (gnuplot): motions, rudder, solver
+//   shipsim-log follow [--lcm-url URL]      a live table of a running network
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <set>
+#include <sstream>
 
 #include "shipsim/cli.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/follow.hpp"
+#include "shipsim/json_writer.hpp"
 #include "shipsim/log_reader.hpp"
 
+using namespace shipsim;
+
+namespace {
+
+const char* kUsage =
+    "Usage: shipsim-log COMMAND LOG [options]\n"
+    "  summary LOG [--json]                 what the run did\n"
+    "  csv LOG --channel NAME               SHIPSIM_STATE, SHIPSIM_SOLVER_STATS, SHIPSIM_RUDDER_CMD or\n"
+    "                                       SHIPSIM_EVENT as CSV (a header of names with units)\n"
+    "  info LOG                             the resolved configuration as a scenario file\n"
+    "  gaps LOG [--json]                    missing and repeated sequence numbers per channel\n"
+    "  compare A REF [--signals LIST] [--dt S] [--json]\n"
+    "                                       mean |A - REF| / max |REF| in percent per signal\n"
+    "  plot LOG --out DIR                   PNG figures drawn by gnuplot\n"
+    "  follow [--lcm-url URL] [--every N] [--silence S]\n"
+    "                                       a live table of a running network, every N-th state\n"
+    "                                       (default 10); ends with the run, or after S s of silence";
+
+void require_log(const std::string& path) {
+  if (path.empty()) throw ConfigError("expected a log file (see --help)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(path + ": no such log file");
+}
+
+int cmd_info(const std::string& log) {
+  const auto ri = logs::read_run_info(log);
+  if (!ri) throw ConfigError(log + ": no SHIPSIM_RUN_INFO in the log (not a shipsim run?)");
+  // Parse it back first: the text is a scenario this version reads, or an error naming the log.
+  const Config c = Config::from_ini_text(ri->config_ini, log + " (RUN_INFO)");
+  const auto s = logs::summarize(log);
+  std::cout << "# Resolved configuration of " << log << "\n"
+            << "# scenario " << ri->scenario << " (" << ri->scenario_file << "), method "
+            << ri->method << ", transport " << ri->transport << ", shipsim " << ri->version
+            << ", seed " << ri->seed << "\n";
+  if (!s.autopilot.empty()) std::cout << "# answered by: " << s.autopilot << "\n";
+  std::cout << "# Rerun: shipsim-launch --scenario THIS_FILE (or shipsim-run --config THIS_FILE)\n"
+            << c.to_ini();
+  return 0;
+}
+
+int cmd_gaps(const std::string& log, bool json) {
+  const auto report = logs::sequence_report(log);
+  std::int64_t total = 0;
+  for (const auto& [ch, c] : report) total += c.missing;
+  if (json) {
+    JsonWriter j(std::cout);
+    j.begin_object();
+    j.key("missing").value(total);
+    j.key("channels").begin_object();
+    for (const auto& [ch, c] : report) {
+      j.key(ch).begin_object();
+      j.key("messages").value(c.messages);
+      if (c.numbered) {
+        j.key("first").value(c.first);
+        j.key("last").value(c.last);
+        j.key("missing").value(c.missing);
+        j.key("repeats").value(c.repeats);
+        j.key("ranges").begin_array();
+        for (const auto& [a, b] : c.ranges) {
+          j.begin_array();
+          j.value(a);
+          j.value(b);
+          j.end_array();
+        }
+        j.end_array();
+      }
+      j.end_object();
+    }
+    j.end_object();
+    j.end_object();
+    std::cout << "\n";
+  } else {
+    std::printf("%-34s %9s %9s %9s %8s %8s  missing\n", "channel", "messages", "first", "last",
+                "missing", "repeats");
+    for (const auto& [ch, c] : report) {
+      if (!c.numbered) {
+        std::printf("%-34s %9lld %9s %9s %8s %8s\n", ch.c_str(), static_cast<long long>(c.messages),
+                    "-", "-", "-", "-");
+        continue;
+      }
+      std::string ranges;
+      for (std::size_t i = 0; i < c.ranges.size() && i < 10; ++i) {
+        const auto& [a, b] = c.ranges[i];
+        if (i) ranges += ',';
+        ranges += std::to_string(a);
+        if (a != b) {
+          ranges += '-';
+          ranges += std::to_string(b);
+        }
+      }
+      if (c.ranges.size() > 10) ranges += ",...";
+      std::printf("%-34s %9lld %9lld %9lld %8lld %8lld  %s\n", ch.c_str(),
+                  static_cast<long long>(c.messages), static_cast<long long>(c.first),
+                  static_cast<long long>(c.last), static_cast<long long>(c.missing),
+                  static_cast<long long>(c.repeats), ranges.c_str());
+    }
+    std::printf("total missing: %lld\n", static_cast<long long>(total));
+  }
+  return total > 0 ? 3 : 0;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int cmd_compare(const std::string& a, const std::string& ref, const std::string& signals, double dt,
+                bool json) {
+  std::vector<std::string> names = split_list(signals);
+  if (names.empty()) throw ConfigError("--signals: expected a comma-separated list of signals");
+  const auto& known = logs::signal_names();
+  for (const auto& n : names) {
+    if (std::find(known.begin(), known.end(), n) == known.end()) {
+      std::string allowed;
+      for (const auto& k : known) allowed += (allowed.empty() ? "" : ", ") + k;
+      throw ConfigError("--signals: unknown signal '" + n + "' (allowed: " + allowed + ")");
+    }
+  }
+  struct Row {
+    std::string name;
+    logs::Difference d;
+  };
+  std::vector<Row> rows;
+  for (const auto& n : names) {
+    const auto sa = logs::read_signal(a, n);
+    const auto sr = logs::read_signal(ref, n);
+    try {
+      rows.push_back({n, logs::average_abs_difference(sa, sr, dt, n == "yaw")});
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(n + ": " + e.what());
+    }
+  }
+  if (json) {
+    JsonWriter j(std::cout);
+    j.begin_object();
+    j.key("log").value(a);
+    j.key("reference").value(ref);
+    j.key("signals").begin_object();
+    for (const auto& r : rows) {
+      j.key(r.name).begin_object();
+      j.key("percent").value(r.d.percent);
+      j.key("mean_abs").value(r.d.mean_abs);
+      j.key("max_abs").value(r.d.max_abs);
+      j.key("ref_peak").value(r.d.ref_peak);
+      j.key("unit").value(logs::signal_unit(r.name));
+      j.key("points").value(static_cast<std::int64_t>(r.d.points));
+      j.key("t_first").value(r.d.t_first);
+      j.key("t_last").value(r.d.t_last);
+      j.end_object();
+    }
+    j.end_object();
+    j.end_object();
+    std::cout << "\n";
+    return 0;
+  }
+  std::cout << "compared " << a << "\nreference " << ref << "\n";
+  std::printf("%-16s %12s %14s %14s %14s %8s  %s\n", "signal", "avg diff %", "mean |a-r|",
+              "max |a-r|", "max |r|", "points", "unit");
+  for (const auto& r : rows) {
+    std::printf("%-16s %12.6g %14.6g %14.6g %14.6g %8zu  %s\n", r.name.c_str(), r.d.percent,
+                r.d.mean_abs, r.d.max_abs, r.d.ref_peak, r.d.points,
+                logs::signal_unit(r.name).c_str());
+  }
+  if (!rows.empty()) {
+    std::printf("grid: %zu points from t = %g to %g s\n", rows[0].d.points, rows[0].d.t_first,
+                rows[0].d.t_last);
+  }
+  return 0;
+}
+
+int cmd_plot(const std::string& log, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  if (out_dir.empty()) throw ConfigError("plot: --out DIR is required");
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    throw std::runtime_error("gnuplot not found (install gnuplot-nox: scripts/bootstrap)");
+  }
+  fs::create_directories(out_dir);
+  const fs::path dir(out_dir);
+  {
+    std::ofstream f(dir / "states.csv");
+    logs::write_csv(log, "SHIPSIM_STATE", f);
+  }
+  bool have_stats = true;
+  try {
+    std::ofstream f(dir / "solver_stats.csv");
+    logs::write_csv(log, "SHIPSIM_SOLVER_STATS", f);
+  } catch (const std::invalid_argument&) {
+    have_stats = false;
+    fs::remove(dir / "solver_stats.csv");
+  }
+  const auto s = logs::summarize(log);
+  const std::string title = s.scenario + ", " + s.method + " (" + s.transport + ")";
+  std::ostringstream g;
+  // Columns by their CSV header names (logs::write_csv), so new columns do not shift the plots.
+  g << "set terminal pngcairo size 1000,700 noenhanced\nset datafile separator ','\n"
+    << "set grid\nset xlabel 't [s]'\nr2d = 180.0 / pi\n"
+    << "cd '" << dir.string() << "'\n";
+  g << "set output 'motions.png'\nset multiplot layout 2,1 title '" << title << "'\n"
+    << "set ylabel 'angle [deg]'\n"
+    << "plot 'states.csv' using 't_s':(column('phi_rad')*r2d) with lines title 'roll', "
+       "'' using 't_s':(column('theta_rad')*r2d) with lines title 'pitch', "
+       "'' using 't_s':(column('psi_rad')*r2d) with lines title 'yaw'\n"
+    << "set ylabel 'heave z [m] (down positive)'\n"
+       "plot 'states.csv' using 't_s':'z_m' with lines title 'heave z'\n"
+    << "unset multiplot\n";
+  g << "set output 'rudder.png'\nset title '" << title << "'\nset ylabel 'rudder [deg]'\n"
+    << "plot 'states.csv' using 't_s':(column('rudder_rad')*r2d) with lines "
+       "title 'rudder (steering gear)', "
+       "'' using 't_s':(column('rudder_cmd_rad')*r2d) with steps title 'command held'\n";
+  if (have_stats) {
+    g << "set output 'step_time.png'\nset ylabel 'wall time [ms]'\n"
+      << "plot 'solver_stats.csv' using 't_s':(column('wall_step_s')*1000) with impulses "
+         "title 'wall time per control interval'\n";
+    g << "unset title\nset output 'stiffness.png'\nset multiplot layout 2,1 title '" << title
+      << "'\nset ylabel 'h |lambda|'\n"
+      << "plot 'solver_stats.csv' using 't_s':((column('h_lambda') >= 0) ? column('h_lambda') : "
+         "NaN) with lines title 'h|lambda| (last step of the interval)'\n"
+      << "set ylabel 'flag'\nset yrange [-0.1:1.1]\n"
+      << "plot 'solver_stats.csv' using 't_s':'stiff_eigen' with steps title 'eigenvalue test', "
+         "'' using 't_s':(column('stiff_beta')*0.9) with steps title 'beta test (x0.9)'\n"
+      << "unset multiplot\n";
+  }
+  {
+    std::ofstream f(dir / "plots.gp");
+    f << g.str();
+  }
+  const std::string cmd = "gnuplot '" + (dir / "plots.gp").string() + "'";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + cmd);
+  std::cout << "shipsim-log: wrote " << (dir / "motions.png").string() << ", rudder.png"
+            << (have_stats ? ", step_time.png, stiffness.png" : "") << " in " << dir.string()
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace shipsim;
   namespace po = boost::program_options;
   const std::string prog = "shipsim-log";
-  std::string command, log, ch;
+  std::string command, ch, signals = "roll,yaw_rate", out_dir;
+  std::vector<std::string> logs_in;
+  double dt = 0, silence = 10;
+  int every = 10;
   po::options_description own("shipsim-log options");
   own.add_options()
-      ("command", po::value<std::string>(&command), "summary | csv")
-      ("log", po::value<std::string>(&log), "the .lcmlog file")
-      ("json", "summary as JSON")
-      ("channel", po::value<std::string>(&ch), "csv: the channel to tabulate");
-  if (argc >= 3 && argv[1][0] != '-') {
-    // Positional form: shipsim-log COMMAND LOG [options]
-    std::vector<std::string> args = {argv[0], std::string("--command=") + argv[1],
-                                     std::string("--log=") + argv[2]};
-    for (int i = 3; i < argc; ++i) args.emplace_back(argv[i]);
-    std::vector<char*> ptrs;
-    for (auto& a : args) ptrs.push_back(a.data());
-    auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog,
-                                 "Usage: shipsim-log summary|csv LOG [--json] [--channel NAME]",
-                                 own, false);
-    return guarded_main(prog, [&]() -> int {
-      if (command == "summary") {
-        const auto s = logs::summarize(log);
-        if (cl.vm.count("json")) logs::write_json(s, std::cout); else logs::write_text(s, std::cout);
-        return 0;
-      }
-      if (command == "csv") {
-        if (ch.empty()) throw ConfigError("csv: --channel NAME is required");
-        try {
-          logs::write_csv(log, ch, std::cout);
-        } catch (const std::invalid_argument& e) {
-          throw ConfigError(log + ": " + e.what());
-        }
-        return 0;
-      }
-      throw ConfigError("unknown command '" + command + "' (allowed: summary, csv)");
-    });
+      ("command", po::value<std::string>(&command),
+       "summary | csv | info | gaps | compare | plot")
+      ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "the .lcmlog file(s)")
+      ("json", "summary, gaps, compare: JSON")
+      ("channel", po::value<std::string>(&ch), "csv: the channel to tabulate")
+      ("signals", po::value<std::string>(&signals),
+       "compare: comma-separated signals (default roll,yaw_rate): x, y, z, roll, pitch, yaw, surge, "
+       "sway, heave_velocity, roll_rate, pitch_rate, yaw_rate, rudder, rudder_cmd, wave_elevation")
+      ("dt", po::value<double>(&dt), "compare: a uniform grid of this step [s] (default: REF's states)")
+      ("out", po::value<std::string>(&out_dir), "plot: output directory")
+      ("every", po::value<int>(&every), "follow: print every N-th state (default 10)")
+      ("silence", po::value<double>(&silence), "follow: give up after this long without a message [s]");
+  // Positional form: shipsim-log COMMAND LOG [LOG] [options]
+  const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out", "--config",
+                                            "--set", "--lcm-url", "--command", "--log",
+                                            "--every", "--silence"};
+  std::vector<std::string> args = {argv[0]};
+  bool have_command = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.size() > 1 && a[0] == '-') {
+      args.push_back(a);
+      if (with_value.count(a) && i + 1 < argc) args.emplace_back(argv[++i]);
+    } else if (!have_command) {
+      args.push_back("--command=" + a);
+      have_command = true;
+    } else {
+      args.push_back("--log=" + a);
+    }
   }
-  parse_command_line(argc, argv, prog, "Usage: shipsim-log summary|csv LOG [--json] [--channel NAME]",
-                     own, false);
-  std::cerr << prog << ": expected a command and a log: shipsim-log summary|csv LOG\n";
-  return 2;
+  std::vector<char*> ptrs;
+  for (auto& a : args) ptrs.push_back(a.data());
+  auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog, kUsage, own, false);
+  return guarded_main(prog, [&]() -> int {
+    if (command.empty()) throw ConfigError("expected a command and a log (see --help)");
+    if (command == "follow") {
+      if (!logs_in.empty()) throw ConfigError("follow: takes no log; it listens on --lcm-url");
+      if (cl.lcm_url.empty()) throw ConfigError("follow: --lcm-url URL (or $SHIPSIM_LCM_URL) is required");
+      if (every < 1) throw ConfigError("--every " + std::to_string(every) + ": expected a whole number >= 1");
+      if (!(silence > 0) || !std::isfinite(silence))
+        throw ConfigError("--silence: expected a number of seconds > 0");
+      return logs::follow(cl.lcm_url, every, silence, std::cout);
+    }
+    const std::size_t want = command == "compare" ? 2 : 1;
+    if (logs_in.size() != want) {
+      throw ConfigError(command + ": expected " + (want == 2 ? "two logs (A REF)" : "one log") +
+                        ", got " + std::to_string(logs_in.size()));
+    }
+    for (const auto& l : logs_in) require_log(l);
+    const std::string& log = logs_in[0];
+    const bool json = cl.vm.count("json") > 0;
+    if (command == "summary") {
+      const auto s = logs::summarize(log);
+      if (json) logs::write_json(s, std::cout); else logs::write_text(s, std::cout);
+      return 0;
+    }
+    if (command == "csv") {
+      if (ch.empty()) throw ConfigError("csv: --channel NAME is required");
+      try {
+        logs::write_csv(log, ch, std::cout);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(log + ": " + e.what());
+      }
+      return 0;
+    }
+    if (command == "info") return cmd_info(log);
+    if (command == "gaps") return cmd_gaps(log, json);
+    if (command == "compare") {
+      if (cl.vm.count("dt") && !(dt > 0 && std::isfinite(dt))) {
+        throw ConfigError("--dt " + std::to_string(dt) + ": expected a step > 0 [s]");
+      }
+      return cmd_compare(logs_in[0], logs_in[1], signals, dt, json);
+    }
+    if (command == "plot") return cmd_plot(log, out_dir);
+    throw ConfigError("unknown command '" + command +
+                      "' (allowed: summary, csv, info, gaps, compare, plot, follow)");
+  });
 }

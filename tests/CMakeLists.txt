@@ -16,17 +16,28 @@ target_link_libraries(common_test PRIVATE shipsim_common)
 shipsim_unit_test(wave_test unit/wave_test.cpp unit/wave_spectra_test.cpp)
 target_link_libraries(wave_test PRIVATE shipsim_wave shipsim_lcmtypes)
 
-shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp unit/hull_forces_test.cpp)
+shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp unit/hull_forces_test.cpp
+  unit/hull_diffraction_test.cpp unit/hull_roll_damping_test.cpp unit/hull_radiation_test.cpp)
 target_link_libraries(hull_test PRIVATE shipsim_hull)
 
 shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
   support/allocation_counter.cpp
-  unit/order_conditions_test.cpp unit/stiffness_test.cpp)
+  unit/order_conditions_test.cpp unit/stiffness_test.cpp unit/auto_switching_test.cpp)
 target_link_libraries(integrator_test PRIVATE shipsim_integrator)
 
-shipsim_unit_test(ship_test unit/sign_conventions_test.cpp)
+shipsim_unit_test(ship_test unit/sign_conventions_test.cpp unit/hull_linear_model_test.cpp
+  unit/auto_switching_message_test.cpp)
 target_link_libraries(ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
 target_include_directories(ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
+# The heading laws (PID, anti-windup, zig-zag, schedules) and the zig-zag manoeuvres of the ship.
+shipsim_unit_test(autopilot_test unit/autopilot_test.cpp)
+target_link_libraries(autopilot_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(autopilot_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
+# The log library: the Table 1 comparison measure, sequence gaps, signals, CSV.
+shipsim_unit_test(log_test unit/log_test.cpp)
+target_link_libraries(log_test PRIVATE shipsim_logger)
 
 # Integration tests of the process network (each in its own network namespace).
 find_program(UNSHARE unshare REQUIRED)
@@ -44,6 +55,27 @@ shipsim_net_test(run_matches_launch run_matches_launch.sh)
 shipsim_net_test(concurrent_launches concurrent_launches.sh)
 shipsim_net_test(hull_killed hull_killed.sh)
 shipsim_net_test(bad_input bad_input.sh)
+shipsim_net_test(follow follow.sh)
+shipsim_net_test(lua_autopilot lua_autopilot.sh)
+shipsim_net_test(log_tools log_tools.sh)
+# A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
+shipsim_unit_test(blowup_test unit/blowup_test.cpp)
+target_link_libraries(blowup_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(blowup_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
+# The wire check every decoded message passes (and its layouts, generated from lcmtypes/).
+shipsim_unit_test(lcm_wire_test unit/wire_check_test.cpp)
+target_link_libraries(lcm_wire_test PRIVATE shipsim_lcm)
+
+# Faults: garbage on every channel (tests/tools/inject.cpp publishes it), injected loss.
+add_executable(shipsim-inject tools/inject.cpp)
+target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_warnings)
+shipsim_net_test(garbage garbage.sh)
+shipsim_net_test(loss loss.sh)
+# Real-time mode: pacing, overruns reported, the asynchronous autopilot; lock-step the default.
+shipsim_net_test(realtime realtime.sh)
+shipsim_unit_test(realtime_pacer_test unit/realtime_pacer_test.cpp)
+target_link_libraries(realtime_pacer_test PRIVATE shipsim_integrator)
 
 # docs/SCENARIO_KEYS.md is generated from the schema; it must match the programs.
 add_test(NAME scenario_keys_doc_is_current
@@ -74,3 +106,13 @@ add_dependencies(hydrostatics_tool_test shipsim-hydrostatics)
 # The force benchmark runs (docs/results/forces.md comes from bench/force_bench.sh).
 add_test(NAME force_bench_runs COMMAND shipsim-force-bench --stations 11 --components 1,3
   --repeats 1 --rep-ms 1 --json)
+# shipsim-study: the Table 1 measure, capsize time under step refinement, bad input.
+shipsim_unit_test(study_test unit/study_test.cpp)
+target_link_libraries(study_test PRIVATE shipsim_study)
+target_compile_definitions(study_test PRIVATE SHIPSIM_STUDY_TOOL="$<TARGET_FILE:shipsim-study>")
+add_dependencies(study_test shipsim-study)
+# lcm-spy decodes our types (only where CMake could build shipsim_types.jar: a JDK and liblcm-java).
+if(SHIPSIM_TYPES_JAR)
+  shipsim_net_test(lcm_spy lcm_spy.sh)
+  set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
+endif()

@@ -82,10 +82,19 @@ double direction_from_config(const Config& c) {
 }
 
 namespace {
-// Vertical decay of the dynamic pressure at depth d below the (local) surface.
+// Vertical decay of the dynamic pressure at depth d below the (local) surface. The finite-depth
+// ratio cosh(k(h - d))/cosh(k h) is written as exp(-k d) (1 + e^{-2k(h-d)})/(1 + e^{-2k h}), which
+// equals it exactly and cannot overflow (cosh overflows for k h > ~710).
 inline double decay(const Component& c, double d, double depth) {
   if (depth <= 0) return std::exp(-c.k * d);
-  return std::cosh(c.k * (depth - d)) / std::cosh(c.k * depth);
+  return std::exp(-c.k * d) * (1.0 + std::exp(-2.0 * c.k * (depth - d))) /
+         (1.0 + std::exp(-2.0 * c.k * depth));
+}
+// The same for sinh(k(h - d))/sinh(k h) (vertical velocity); 0 at the bottom.
+inline double decay_vertical(const Component& c, double d, double depth) {
+  if (depth <= 0) return std::exp(-c.k * d);
+  return std::exp(-c.k * d) * (1.0 - std::exp(-2.0 * c.k * (depth - d))) /
+         (1.0 - std::exp(-2.0 * c.k * depth));
 }
 inline double phase_of(const Component& c, double x, double y, double t) {
   return c.k * (x * std::cos(c.direction) + y * std::sin(c.direction)) - c.omega * t + c.phase;
@@ -123,8 +132,7 @@ void Kinematics::velocity(double x, double y, double z_down, double t, double ou
     out[1] += horiz * std::sin(c.direction);
     // Vertical velocity is up in Airy theory: w_up = a w0 e^{kz} sin theta; NED z is down.
     double vert = c.amplitude * w0 * std::sin(th);
-    vert *= field_->deep() ? std::exp(-c.k * d)
-                           : std::sinh(c.k * (field_->depth - d)) / std::sinh(c.k * field_->depth);
+    vert *= decay_vertical(c, d, field_->depth);
     out[2] -= vert;
   }
   out[0] = r * out[0] + field_->current_speed * std::cos(field_->current_direction);

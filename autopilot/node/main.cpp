@@ -1,5 +1,8 @@
 // shipsim-autopilot: answers every SHIPSIM_STATE with a SHIPSIM_RUDDER_CMD for the same seq, using
-// the scenario's control law (--law overrides autopilot.law). Exits on the run's final event.
+// the scenario's control law (--law overrides autopilot.law). A repeated STATE (same seq, re-sent by
+// the integrator after run.rpc_retry_s) gets the same answer without calling the law again, so a
+// law with memory (pid, zigzag) advances once per control instant. Exits on the run's final event.
+#include <cmath>
 #include <iostream>
 
 #include <shipsim/event_t.hpp>
@@ -16,7 +19,7 @@ int main(int argc, char** argv) {
   const std::string prog = "shipsim-autopilot";
   std::string law;
   po::options_description own("Autopilot options");
-  own.add_options()("law", po::value<std::string>(&law), "control law (same as autopilot.law): pd");
+  own.add_options()("law", po::value<std::string>(&law), "control law (same as autopilot.law): pd, pid, zigzag, fixed");
   auto cl = parse_command_line(argc, argv, prog, "Answers SHIPSIM_STATE with SHIPSIM_RUDDER_CMD.",
                                own);
   return guarded_main(prog, [&] {
@@ -31,15 +34,23 @@ int main(int argc, char** argv) {
     install_stop_handlers();
     LcmNode node(cl.lcm_url, "autopilot");
     bool done = false;
+    rudder_cmd_t last{};
+    bool answered = false;
     node.subscribe<ship_state_t>(channel::kState, [&](const ship_state_t& s) {
+      // A state with a non-finite number is garbage whatever its seq: rejected before it can be
+      // answered or reach the law's memory.
       StateVector y;
       for (int i = 0; i < 6; ++i) {
         y(i) = s.eta[i];
         y(6 + i) = s.nu[i];
       }
       y(idx::delta) = s.rudder_rad;
-      if (!y.allFinite()) {
-        node.count_garbage();
+      if (!y.allFinite() || !std::isfinite(s.t_s)) {
+        node.reject(channel::kState, "non-finite");
+        return;
+      }
+      if (answered && s.seq == last.seq && s.utime == last.utime) {
+        node.publish(channel::kRudderCmd, last);
         return;
       }
       rudder_cmd_t cmd{};
@@ -48,13 +59,17 @@ int main(int argc, char** argv) {
       cmd.rudder_cmd_rad = pilot->command(s.t_s, y);
       cmd.heading_ref_rad = pilot->heading_reference();
       cmd.autopilot = "shipsim-autopilot " + pilot->name();
+      if (!std::isfinite(cmd.rudder_cmd_rad)) {
+        node.reject(channel::kState, "non-finite command from the law");
+        return;
+      }
       node.publish(channel::kRudderCmd, cmd);
+      last = cmd;
+      answered = true;
     });
-    node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.final != 0; });
+    node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.ends_run != 0; });
     node.wait_until([&] { return done; }, 1e9);
-    if (node.garbage() > 0) {
-      std::cerr << prog << ": warning: rejected " << node.garbage() << " malformed messages\n";
-    }
+    node.report_rejected(std::cerr, prog);
     return 0;
   });
 }

@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
+#include <sstream>
 #include <thread>
 
 namespace shipsim {
@@ -31,6 +33,30 @@ LcmNode::LcmNode(const std::string& url, std::string node_name)
         "cannot start LCM on " + url_ +
         " (is there a multicast route? ip link set lo up; ip route add 224.0.0.0/4 dev lo)");
   }
+  if (const char* spec = std::getenv("SHIPSIM_TEST_DROP"); spec && *spec) {
+    std::stringstream in(spec);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const auto colon = item.rfind(':');
+      long long every = 0;
+      try {
+        every = colon == std::string::npos ? 0 : std::stoll(item.substr(colon + 1));
+      } catch (const std::exception&) {
+        every = 0;
+      }
+      if (every < 1) {
+        throw std::runtime_error("SHIPSIM_TEST_DROP: '" + item +
+                                 "' is not CHANNEL:N with N >= 1 (drop every N-th message)");
+      }
+      drop_[item.substr(0, colon)].every = every;
+    }
+  }
+}
+
+std::int64_t LcmNode::test_dropped() const {
+  std::int64_t n = 0;
+  for (const auto& d : drop_) n += d.second.dropped;
+  return n;
 }
 
 LcmNode::~LcmNode() {
@@ -47,7 +73,7 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* rb, const std::string&, Sub* 
   }
 }
 
-void LcmNode::handle_once(int timeout_ms) {
+int LcmNode::handle_once(int timeout_ms) {
   const int rc = lcm_.handleTimeout(timeout_ms);
   // A signal interrupts the wait (EINTR); that is a stop, or a spurious wake-up, not a failure.
   if (rc < 0 && !stop_requested() && errno != EINTR) {
@@ -58,6 +84,13 @@ void LcmNode::handle_once(int timeout_ms) {
     pending_ = nullptr;
     std::rethrow_exception(e);
   }
+  return rc;
+}
+
+int LcmNode::poll() {
+  int n = 0;
+  while (!stop_requested() && handle_once(0) > 0) ++n;
+  return n;
 }
 
 bool LcmNode::wait_until(const std::function<bool()>& done, double timeout_s) {
@@ -69,6 +102,34 @@ bool LcmNode::wait_until(const std::function<bool()>& done, double timeout_s) {
     handle_once(std::max(1, std::min(50, static_cast<int>(left * 1000.0) + 1)));
   }
   return true;
+}
+
+void LcmNode::report_rejected(std::ostream& os, const std::string& prog) const {
+  // One write, so the lines of processes sharing a terminal do not interleave.
+  std::ostringstream out;
+  for (const auto& [ch, r] : drop_) {
+    if (r.published == 0) continue;  // a channel another node publishes
+    out << prog << ": test: dropped " << r.dropped << " of " << r.published << " messages on " << ch
+        << " (SHIPSIM_TEST_DROP, every " << r.every << ")\n";
+  }
+  if (garbage_ > 0) {
+    out << prog << ": warning: rejected " << garbage_ << " malformed messages:";
+    const char* sep = " ";
+    for (const auto& [ch, reasons] : rejected_) {
+      std::int64_t n = 0;
+      for (const auto& r : reasons) n += r.second;
+      out << sep << ch << " " << n << " (";
+      const char* rsep = "";
+      for (const auto& [why, k] : reasons) {
+        out << rsep << k << " " << why;
+        rsep = ", ";
+      }
+      out << ")";
+      sep = "; ";
+    }
+    out << "\n";
+  }
+  os << out.str() << std::flush;
 }
 
 void LcmNode::spin_for(double seconds) {

@@ -1,7 +1,9 @@
 // The LCM side of a shipsim process: typed subscriptions with std::function handlers (LCM 1.3.1 has
 // none), decoding by fingerprint with garbage counted instead of crashing, exceptions stashed inside
 // callbacks and rethrown after lcm_handle returns (never across the C code), waiting with deadlines,
-// and publishing through one reused buffer.
+// and publishing through one reused buffer. Every received buffer passes the wire check
+// (wire_check.hpp) before it is decoded; what fails it, or what a handler rejects (non-finite
+// numbers, impossible sizes), is counted per channel and reason and reported at exit.
 #pragma once
 
 #include <atomic>
@@ -9,12 +11,16 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <map>
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
+
+#include "wire_check.hpp"
 
 namespace shipsim {
 
@@ -50,11 +56,15 @@ class LcmNode {
                  int queue_capacity = 1000) {
     auto sub = std::make_unique<Sub>();
     sub->node = this;
-    sub->decode_and_call = [this, handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+    sub->decode_and_call = [this, ch, handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+      const wire::Verdict v = wire::check<Msg>(rb->data, rb->data_size);
+      if (v != wire::Verdict::kOk) {
+        reject(ch, wire::to_string(v));
+        return;
+      }
       thread_local Msg msg{};
-      if (rb->data_size > kMaxMessageBytes ||
-          msg.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
-        ++garbage_;
+      if (msg.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
+        reject(ch, "failed to decode");  // the wire check should have caught it
         return;
       }
       handler(msg);
@@ -80,6 +90,7 @@ class LcmNode {
 
   template <class Msg>
   void publish(const std::string& ch, const Msg& msg) {
+    if (test_drop(ch)) return;
     const int n = msg.getEncodedSize();
     if (buffer_.size() < static_cast<size_t>(n)) buffer_.resize(static_cast<size_t>(n));
     if (msg.encode(buffer_.data(), 0, n) != n) throw std::logic_error("LCM encode failed on " + ch);
@@ -89,6 +100,7 @@ class LcmNode {
   }
 
   void publish_raw(const std::string& ch, const std::vector<std::uint8_t>& bytes) {
+    if (test_drop(ch)) return;
     if (lcm_.publish(ch, bytes.data(), static_cast<unsigned>(bytes.size())) != 0) {
       throw std::runtime_error("LCM publish failed on " + ch);
     }
@@ -99,14 +111,33 @@ class LcmNode {
   bool wait_until(const std::function<bool()>& done, double timeout_s);
   // Handles whatever arrives for `seconds`.
   void spin_for(double seconds);
+  // Handles every message already received, without waiting; returns how many (real-time mode's
+  // non-blocking look at the replies). Rethrows an exception raised inside a handler.
+  int poll();
 
-  // Messages that failed to decode (wrong fingerprint, truncated) or were rejected by a handler.
+  // Messages that failed the wire check (wrong fingerprint, truncated, bad length, ...) or that a
+  // handler rejected (`reject(channel, reason)`: non-finite numbers, impossible batch sizes).
   std::int64_t garbage() const { return garbage_; }
-  void count_garbage() { ++garbage_; }
+  void reject(const std::string& ch, const std::string& reason) {
+    ++garbage_;
+    ++rejected_[ch][reason];
+  }
+  // Per channel and reason, e.g. {"SHIPSIM_STATE": {"non-finite": 3, "truncated": 1}}.
+  const std::map<std::string, std::map<std::string, std::int64_t>>& rejected() const {
+    return rejected_;
+  }
+  // "warning: rejected N malformed messages: SHIPSIM_X 3 (2 truncated, 1 non-finite); ..." on
+  // `out`, prefixed by `prog`; nothing when there were none.
+  void report_rejected(std::ostream& out, const std::string& prog) const;
+
+  // Test-only injected loss: $SHIPSIM_TEST_DROP = "CHANNEL:N[,CHANNEL:N...]" makes this node skip
+  // every N-th message it would publish on CHANNEL (deterministic, counted, reported at exit by
+  // report_rejected). Unset in normal runs.
+  std::int64_t test_dropped() const;
   const std::string& name() const { return name_; }
   const std::string& url() const { return url_; }
 
-  static constexpr unsigned kMaxMessageBytes = 1u << 20;
+  static constexpr std::size_t kMaxMessageBytes = wire::kMaxMessageBytes;
 
  private:
   struct Sub {
@@ -115,7 +146,7 @@ class LcmNode {
     std::function<void(const lcm::ReceiveBuffer*)> decode_and_call;
   };
   static void trampoline(const lcm::ReceiveBuffer* rb, const std::string& ch, Sub* s);
-  void handle_once(int timeout_ms);
+  int handle_once(int timeout_ms);  // lcm_handle_timeout's result
 
   lcm::LCM lcm_;
   std::string name_;
@@ -124,6 +155,20 @@ class LcmNode {
   std::vector<std::uint8_t> buffer_;
   std::exception_ptr pending_;
   std::int64_t garbage_ = 0;
+  std::map<std::string, std::map<std::string, std::int64_t>> rejected_;
+  struct DropRule {
+    std::int64_t every = 0, published = 0, dropped = 0;
+  };
+  std::map<std::string, DropRule> drop_;
+  bool test_drop(const std::string& ch) {
+    if (drop_.empty()) return false;
+    const auto it = drop_.find(ch);
+    if (it == drop_.end()) return false;
+    DropRule& r = it->second;
+    if (++r.published % r.every != 0) return false;
+    ++r.dropped;
+    return true;
+  }
 };
 
 }  // namespace shipsim

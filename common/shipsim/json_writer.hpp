@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ class JsonWriter {
   JsonWriter& value(const std::string& v) { prefix(); write_string(v); return *this; }
   JsonWriter& value(const char* v) { return value(std::string(v)); }
   JsonWriter& null() { prefix(); out_ << "null"; return *this; }
+  // The value, or null when there is none.
+  template <class T>
+  JsonWriter& value_or_null(const std::optional<T>& v) { return v ? value(*v) : null(); }
   JsonWriter& array(const double* v, size_t n) {
     begin_array();
     for (size_t i = 0; i < n; ++i) value(v[i]);

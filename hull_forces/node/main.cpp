@@ -1,7 +1,9 @@
 // shipsim-hull: loads the ship, waits for the sea (SHIPSIM_WAVE_FIELD), publishes
 // SHIPSIM_HULL_PROPERTIES (every 0.1 s until the first request, then every second) and answers
 // batched SHIPSIM_FORCE_REQUESTs. Requests are idempotent: a repeated request id gets the cached
-// reply; an older one is ignored. Malformed requests are answered with status 1 and counted.
+// reply; an older one is ignored. Malformed requests (a batch size outside 1..64, non-finite
+// numbers) are answered with status 1, counted, and neither cached nor allowed to move a client's
+// request id on, so a forged request cannot block the real client's next one.
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -22,24 +24,33 @@ namespace {
 using namespace shipsim;
 
 constexpr int kMaxBatch = 64;
+// Clients whose last reply is cached (a run has one; forged client ids must not grow the cache).
+constexpr std::size_t kMaxClients = 16;
 
-std::string validate(const force_request_t& r) {
+struct Invalid {
+  std::string reason;  // counted under this
+  std::string detail;  // the reply's error text
+};
+
+Invalid validate(const force_request_t& r) {
   if (r.num_states < 1 || r.num_states > kMaxBatch) {
-    return "num_states " + std::to_string(r.num_states) + " outside 1.." +
-           std::to_string(kMaxBatch);
+    return {"bad batch size", "num_states " + std::to_string(r.num_states) + " outside 1.." +
+                                  std::to_string(kMaxBatch)};
   }
   if (r.t_s.size() != static_cast<size_t>(r.num_states) ||
       r.state.size() != static_cast<size_t>(r.num_states)) {
-    return "array sizes do not match num_states";
+    return {"inconsistent sizes", "array sizes do not match num_states"};
   }
   for (int i = 0; i < r.num_states; ++i) {
-    if (!std::isfinite(r.t_s[static_cast<size_t>(i)])) return "non-finite time";
-    if (r.state[static_cast<size_t>(i)].size() != kStateSize) return "a state is not 13 numbers";
+    if (!std::isfinite(r.t_s[static_cast<size_t>(i)])) return {"non-finite", "non-finite time"};
+    if (r.state[static_cast<size_t>(i)].size() != kStateSize) {
+      return {"inconsistent sizes", "a state is not 13 numbers"};
+    }
     for (double v : r.state[static_cast<size_t>(i)]) {
-      if (!std::isfinite(v)) return "non-finite state";
+      if (!std::isfinite(v)) return {"non-finite", "non-finite state"};
     }
   }
-  return "";
+  return {};
 }
 
 }  // namespace
@@ -61,7 +72,7 @@ int main(int argc, char** argv) {
       if (m.field_id == field_id) return;
       wave::WaveField f;
       if (!wave::from_message(m, f)) {
-        node.count_garbage();
+        node.reject(channel::kWaveField, "invalid wave field");
         return;
       }
       model.set_wave_field(f);
@@ -71,15 +82,37 @@ int main(int argc, char** argv) {
 
     struct Cached {
       std::int64_t request_id = -1;
+      std::int64_t last_use = 0;
       force_reply_t reply;
     };
     std::map<std::int32_t, Cached> cache;
+    std::int64_t uses = 0;
     bool served = false, done = false;
-    std::int64_t rejected = 0;
     StateVector y;
     hull::Breakdown breakdown;
+    force_reply_t bad{};
     node.subscribe<force_request_t>(channel::kForceRequest, [&](const force_request_t& r) {
+      if (const Invalid inv = validate(r); !inv.reason.empty()) {
+        node.reject(channel::kForceRequest, inv.reason);
+        bad = force_reply_t{};
+        bad.utime = r.utime;
+        bad.seq = r.seq;
+        bad.request_id = r.request_id;
+        bad.client_id = r.client_id;
+        bad.status = 1;
+        bad.error = inv.detail;
+        node.publish(channel::kForceReply, bad);
+        return;
+      }
+      if (cache.size() >= kMaxClients && !cache.count(r.client_id)) {
+        auto oldest = cache.begin();
+        for (auto it = cache.begin(); it != cache.end(); ++it) {
+          if (it->second.last_use < oldest->second.last_use) oldest = it;
+        }
+        cache.erase(oldest);
+      }
       Cached& c = cache[r.client_id];
+      c.last_use = ++uses;
       if (r.request_id == c.request_id) {  // a retry: same answer
         node.publish(channel::kForceReply, c.reply);
         return;
@@ -92,12 +125,7 @@ int main(int argc, char** argv) {
       rep.seq = r.seq;
       rep.request_id = r.request_id;
       rep.client_id = r.client_id;
-      rep.error = validate(r);
-      if (!rep.error.empty()) {
-        rep.status = 1;
-        ++rejected;
-        node.count_garbage();
-      } else {
+      {
         const bool want = r.want_breakdown != 0;
         rep.num_states = r.num_states;
         rep.force.assign(static_cast<size_t>(r.num_states), std::vector<double>(6));
@@ -127,7 +155,7 @@ int main(int argc, char** argv) {
       c.request_id = r.request_id;
       node.publish(channel::kForceReply, rep);
     });
-    node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.final != 0; });
+    node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.ends_run != 0; });
 
     if (!node.wait_until([&] { return have_field; }, startup)) {
       if (stop_requested()) return 0;
@@ -146,10 +174,7 @@ int main(int argc, char** argv) {
       }
       node.spin_for(0.05);
     }
-    if (node.garbage() > 0) {
-      std::cerr << prog << ": warning: rejected " << node.garbage() << " malformed messages ("
-                << rejected << " force requests)\n";
-    }
+    node.report_rejected(std::cerr, prog);
     return 0;
   });
 }

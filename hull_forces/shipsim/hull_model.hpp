@@ -7,17 +7,24 @@
 #include <string>
 
 #include "shipsim/config.hpp"
+#include "shipsim/diffraction.hpp"
 #include "shipsim/froude_krylov.hpp"
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
+#include "shipsim/linear_model.hpp"
 #include "shipsim/manoeuvring.hpp"
+#include "shipsim/radiation_2d.hpp"
+#include "shipsim/roll_damping.hpp"
 #include "shipsim/ship_state.hpp"
 #include "shipsim/wave_field.hpp"
 
 namespace shipsim::hull {
 
+// With forces.model = linear, kHydrostatic holds the restoring -c (x - x_eq), kGravity is zero
+// (weight and buoyancy balance at equilibrium), kFroudeKrylov is the incident-wave force on the
+// mean wetted hull and kDamping is -b nu_r.
 enum Term { kHydrostatic = 0, kFroudeKrylov, kGravity, kDamping, kManoeuvring, kRudder,
-            kPropulsion, kNumTerms };
+            kPropulsion, kDiffraction, kNumTerms };
 const std::array<std::string, kNumTerms>& term_names();
 using Breakdown = std::array<Vector6, kNumTerms>;
 
@@ -26,10 +33,30 @@ class HullModel {
   // Loads the ship of the scenario (throws ConfigError for a bad hull or loading condition).
   explicit HullModel(const Config& config);
 
-  void set_wave_field(const wave::WaveField& field) { field_ = field; }
+  // Keeps the sea and precomputes the diffraction (and linear model) tables for it.
+  void set_wave_field(const wave::WaveField& field);
   const wave::WaveField& wave_field() const { return field_; }
   const HullProperties& properties() const { return props_; }
   Hydrostatics& hydrostatics() { return *hydro_; }
+  const Diffraction& diffraction() const { return diffraction_; }
+  bool diffraction_on() const { return diffraction_on_; }
+  bool linear() const { return linear_; }
+  // Roll damping in use: K = -(b44 p + b44q p|p|) [N m s, N m s^2]; `roll_damping_source` says
+  // where it came from ("ikeda" or "coefficients"), `ikeda` holds the estimate at the natural
+  // roll frequency and 10 deg when the method was used.
+  double roll_damping_linear() const { return b44_; }
+  double roll_damping_quadratic() const { return b44q_; }
+  const std::string& roll_damping_source() const { return roll_source_; }
+  const IkedaDamping& ikeda() const { return ikeda_; }
+  // Linear heave and pitch damping in use [N s/m, N m s/rad]; the source is "strip" (strip-theory
+  // wave damping, `strip_damping` holds it) or "ratios" (fractions of critical).
+  double heave_damping() const { return b33_; }
+  double pitch_damping() const { return b55_; }
+  const std::string& heave_pitch_damping_source() const { return heave_pitch_source_; }
+  const StripWaveDamping& strip_damping() const { return strip_; }
+  // The linear model's matrices (forces.model = linear).
+  const Matrix6& linear_damping() const { return lin_b_; }
+  const Matrix6& linear_restoring() const { return lin_c_; }
 
   // Total external force and moment (body axes, about G) at time t and state y; everything but
   // the rigid-body and added-mass inertia. `breakdown`, if given, receives each term.
@@ -44,6 +71,15 @@ class HullModel {
   CrossFlow cross_flow_;
   Rudder rudder_;
   double b33_ = 0, b44_ = 0, b44q_ = 0, b55_ = 0;  // damping coefficients
+  std::string roll_source_, heave_pitch_source_;
+  StripWaveDamping strip_;
+  IkedaDamping ikeda_;
+  Diffraction diffraction_;
+  bool diffraction_on_ = true;
+  bool linear_ = false;
+  LinearFroudeKrylov linear_fk_;
+  Matrix6 lin_b_ = Matrix6::Zero(), lin_c_ = Matrix6::Zero();
+  double z_eq_ = 0, theta_eq_ = 0;
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
 };

@@ -2,10 +2,19 @@
 // publishes SHIPSIM_RUN_INFO and SHIPSIM_STATE, and at every control instant waits for the
 // autopilot's SHIPSIM_RUDDER_CMD; between instants it integrates the ship, calling hull_forces with
 // batched SHIPSIM_FORCE_REQUEST / SHIPSIM_FORCE_REPLY as often as its method needs. A node silent
-// longer than run.node_timeout_s ends the run with an error naming it.
+// longer than run.node_timeout_s ends the run with an error naming it. In real-time mode
+// (run.realtime_factor > 0) it publishes each STATE when it is due and holds the latest
+// RUDDER_CMD received by then, without waiting (docs/PROTOCOL.md, "Real-time mode").
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <deque>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <thread>
+#include <utility>
 
 #include <shipsim/force_reply_t.hpp>
 #include <shipsim/force_request_t.hpp>
@@ -29,7 +38,18 @@ class LcmForceClient final : public ForceSource {
  public:
   LcmForceClient(LcmNode& node, Timing timing) : node_(node), timing_(timing) {
     node_.subscribe<force_reply_t>(channel::kForceReply, [this](const force_reply_t& r) {
+      // Garbage is counted whoever it claims to answer, and never taken for the awaited reply:
+      // the request is re-sent after run.rpc_retry_s and the real reply (cached by hull_forces)
+      // arrives, so the result cannot change.
+      if (const char* why = malformed(r)) {
+        node_.reject(channel::kForceReply, why);
+        return;
+      }
       if (r.client_id != client_id_ || r.request_id != pending_) return;  // someone else's, or late
+      if (r.num_states != pending_n_) {
+        node_.reject(channel::kForceReply, "wrong batch size");
+        return;
+      }
       reply_ = r;
       have_reply_ = true;
     });
@@ -47,8 +67,32 @@ class LcmForceClient final : public ForceSource {
 
  private:
   static constexpr int kMaxBatch = 64;
+  // Why a reply cannot be anyone's answer, or nullptr. (Decoding guarantees the arrays hold
+  // num_states x 6 and num_states x num_terms x 6 numbers.) A failed evaluation (status 2) may
+  // carry non-finite forces; an answer (status 0) may not.
+  static const char* malformed(const force_reply_t& r) {
+    if (r.num_states < 0 || r.num_states > kMaxBatch) return "bad batch size";
+    if (r.status < 0 || r.status > 2) return "bad status";
+    if (r.status == 0) {
+      for (const auto& row : r.force)
+        for (double v : row)
+          if (!std::isfinite(v)) return "non-finite";
+      for (const auto& per_state : r.terms)
+        for (const auto& row : per_state)
+          for (double v : row)
+            if (!std::isfinite(v)) return "non-finite";
+    }
+    return nullptr;
+  }
   void call(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
             Eigen::Ref<ForceMatrix> F) {
+    // A non-finite state (a numerical blow-up under way) is never sent: hull_forces would reject
+    // it as malformed. Its forces are NaN, as in process (InProcessForces), so the integrator
+    // reports the blow-up with its time, method and step.
+    if (!Y.allFinite() || !std::all_of(t, t + n, [](double v) { return std::isfinite(v); })) {
+      F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
     ++calls_;
     request_.utime = to_utime(t[0]);
     request_.seq = seq_;
@@ -62,6 +106,7 @@ class LcmForceClient final : public ForceSource {
       }
     }
     pending_ = request_.request_id;
+    pending_n_ = n;
     have_reply_ = false;
     const auto t0 = Clock::now();
     while (true) {
@@ -96,17 +141,30 @@ class LcmForceClient final : public ForceSource {
   force_request_t request_{};
   force_reply_t reply_{};
   std::int64_t last_id_ = 0, pending_ = -1, seq_ = 0;
+  std::int32_t pending_n_ = 0;
   bool have_reply_ = false;
 };
 
 // RudderSource over LCM: the STATE just published is answered by RUDDER_CMD with its seq; on
-// silence the STATE is published again.
+// silence the STATE is published again. In real-time mode the latest answer to any state published
+// so far is taken without waiting.
 class LcmRudderClient final : public RudderSource {
  public:
-  LcmRudderClient(LcmNode& node, Timing timing, LcmForceClient& forces)
-      : node_(node), timing_(timing), forces_(forces) {
+  LcmRudderClient(LcmNode& node, Timing timing, LcmForceClient& forces, bool realtime)
+      : node_(node), timing_(timing), forces_(forces), realtime_(realtime) {
     node_.subscribe<rudder_cmd_t>(channel::kRudderCmd, [this](const rudder_cmd_t& c) {
-      if (c.seq != waiting_for_ || !std::isfinite(c.rudder_cmd_rad)) return;
+      // A non-finite command is garbage (counted), as if there were no answer.
+      if (!std::isfinite(c.rudder_cmd_rad)) {
+        node_.reject(channel::kRudderCmd, "non-finite");
+        return;
+      }
+      // Real time: kept, the first copy of each, if it answers a state already published and
+      // later than the command held now (older answers and answers to unsent states are dropped).
+      if (realtime_ && c.seq > held_seq_ && c.seq <= waiting_for_) {
+        answers_.try_emplace(c.seq, c.rudder_cmd_rad);
+        while (!unanswered_.empty() && unanswered_.front().first <= c.seq) unanswered_.pop_front();
+      }
+      if (c.seq != waiting_for_) return;
       cmd_ = c.rudder_cmd_rad;
       answered_ = true;
     });
@@ -129,13 +187,64 @@ class LcmRudderClient final : public RudderSource {
     return cmd_;
   }
 
+  // Real time: no wait and no re-sending (the next state supersedes a lost one). Held from state
+  // k: the newest answer to a state before k received so far. An answer to k itself (it may
+  // arrive while the queue is read) waits for t_k+1, so the delay is one interval whatever the
+  // autopilot's speed. The autopilot is silent when a published state stays unanswered for
+  // run.node_timeout_s.
+  Answer latest_command(const StateSample& s) override {
+    forces_.set_seq(s.seq);
+    waiting_for_ = s.seq;
+    const auto now = Clock::now();
+    unanswered_.emplace_back(s.seq, now);  // published just now: no answer can be here yet
+    node_.poll();
+    if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
+    if (!unanswered_.empty() &&
+        std::chrono::duration<double>(now - unanswered_.front().second).count() >=
+            timing_.timeout_s) {
+      throw NodeError("autopilot", "autopilot silent for " +
+                                       std::to_string(seconds_since(unanswered_.front().second)) +
+                                       " s: no " + channel::kRudderCmd + " for state seq " +
+                                       std::to_string(unanswered_.front().first) +
+                                       " (real-time mode)");
+    }
+    // The newest answer before s.seq; older ones are dropped.
+    auto it = answers_.lower_bound(s.seq);
+    if (it == answers_.begin()) {  // impossible: the answer to seq 0 was awaited (command())
+      throw NodeError("autopilot", "no rudder command for any state before seq " +
+                                       std::to_string(s.seq));
+    }
+    --it;
+    held_seq_ = it->first;
+    const double cmd = it->second;
+    answers_.erase(answers_.begin(), it);
+    return {cmd, held_seq_};
+  }
+
+  // Handles LCM traffic (late force replies, rudder answers) until shortly before `t`, then
+  // sleeps the rest precisely: LCM's wait has a millisecond granularity.
+  void idle_until(Clock::time_point t) override {
+    constexpr auto kFine = std::chrono::milliseconds(2);
+    while (!stop_requested()) {
+      const auto left = t - Clock::now();
+      if (left <= kFine) break;
+      node_.wait_until([] { return stop_requested(); },
+                       std::chrono::duration<double>(left - kFine).count());
+    }
+    if (!stop_requested()) std::this_thread::sleep_until(t);
+  }
+
  private:
   LcmNode& node_;
   Timing timing_;
   LcmForceClient& forces_;
+  const bool realtime_;
   std::int64_t waiting_for_ = -1;
   double cmd_ = 0;
   bool answered_ = false;
+  std::int64_t held_seq_ = -1;        // real time: seq of the answer held now
+  std::map<std::int64_t, double> answers_;  // real time: answers not older than the held one
+  std::deque<std::pair<std::int64_t, Clock::time_point>> unanswered_;  // real time: (seq, sent)
 };
 
 }  // namespace
@@ -143,7 +252,8 @@ class LcmRudderClient final : public RudderSource {
 int main(int argc, char** argv) {
   const std::string prog = "shipsim-integrator";
   auto cl = parse_command_line(argc, argv, prog,
-                               "The master clock: integrates the ship over LCM (lock-step).");
+                               "The master clock: integrates the ship over LCM (lock-step, or paced to "
+                               "the wall clock with run.realtime_factor).");
   return guarded_main(prog, [&]() -> int {
     const RunSettings settings = RunSettings::from_config(cl.config);
     if (cl.check_only) return 0;
@@ -154,12 +264,13 @@ int main(int argc, char** argv) {
 
     HullProperties props;
     bool have_props = false;
+    HullProperties received;
     node.subscribe<hull_properties_t>(channel::kHullProperties, [&](const hull_properties_t& m) {
-      if (have_props) return;
-      if (!from_message(m, props)) {
-        node.count_garbage();
+      if (!from_message(m, received)) {
+        node.reject(channel::kHullProperties, "invalid hull properties");
         return;
       }
+      if (!have_props) props = received;
       have_props = true;
     });
     if (!node.wait_until([&] { return have_props; }, startup)) {
@@ -169,7 +280,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     LcmForceClient forces(node, timing);
-    LcmRudderClient rudder(node, timing, forces);
+    LcmRudderClient rudder(node, timing, forces, settings.realtime_factor > 0);
     MessageRecorder recorder(
         [&](const std::string& ch, const std::vector<std::uint8_t>& bytes) {
           node.publish_raw(ch, bytes);
@@ -177,6 +288,7 @@ int main(int argc, char** argv) {
         "lcm", cl.config.integer("run.seed"));
     recorder.set_method(settings.method);
     const RunResult r = run_simulation(settings, cl.config, props, forces, rudder, recorder);
+    node.report_rejected(std::cerr, prog);
     if (r.exit_code != 0) {
       std::cerr << prog << ": error: " << r.error << "\n";
     } else if (r.capsized) {

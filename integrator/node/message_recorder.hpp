@@ -79,8 +79,20 @@ class MessageRecorder final : public Recorder {
     m.stiff_eigen_first_t_s = st.stiff_eigen_detected ? st.stiff_eigen_first_t : -1.0;
     m.stiff_beta_first_t_s = st.stiff_beta_detected ? st.stiff_beta_first_t : -1.0;
     m.max_h_lambda = st.max_h_lambda;
+    m.method_active = static_cast<std::int8_t>(st.active_method);
+    m.switches = static_cast<std::int32_t>(st.switches);
+    m.implicit_steps = st.implicit_steps;
+    const bool switched = !st.switch_log.empty();
+    m.last_switch_t_s = switched ? st.switch_log.back().t : -1.0;
+    m.last_switch_to = static_cast<std::int8_t>(switched ? (st.switch_log.back().to_implicit ? 1 : 0) : -1);
+    m.last_switch_test = switched ? ode::to_string(st.switch_log.back().reason) : "";
     m.wall_step_s = s.wall_step_s;
     m.wall_total_s = s.wall_total_s;
+    m.rudder_seq = s.rudder_seq;
+    m.realtime_factor = s.realtime_factor;
+    m.late_s = s.late_s;
+    m.overruns = s.overruns;
+    m.worst_overrun_s = s.worst_overrun_s;
     emit(channel::kSolverStats, m);
   }
   void event(const RunEvent& e) override {
@@ -88,7 +100,7 @@ class MessageRecorder final : public Recorder {
     m.utime = to_utime(e.t);
     m.seq = event_seq_++;
     m.kind = static_cast<std::int8_t>(e.kind);
-    m.final = e.final;
+    m.ends_run = e.final;
     m.t_s = e.t;
     m.node = e.node;
     m.message = e.message;

@@ -2,6 +2,10 @@
 // the same inputs the processes would decode from their messages.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <shipsim/rudder_cmd_t.hpp>
 
 #include "message_recorder.hpp"
@@ -16,6 +20,12 @@ class InProcessForces final : public ForceSource {
   explicit InProcessForces(hull::HullModel& m) : model_(m) {}
   void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
               Eigen::Ref<ForceMatrix> F) override {
+    // A non-finite state (a blow-up under way) gets NaN forces without calling the model, as over
+    // LCM (shipsim-integrator never sends one), so both transports fail the same way.
+    if (!Y.allFinite() || !std::all_of(t, t + n, [](double v) { return std::isfinite(v); })) {
+      F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
     ++calls_;
     for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
   }

@@ -16,6 +16,8 @@ class ExplicitRungeKutta final : public Integrator {
   int order() const override { return tab_.order; }
   int error_order() const override { return tab_.embedded_order; }
   double default_stiffness_threshold() const override { return tab_.stiffness_threshold; }
+  // x of the real stability interval [-x, 0].
+  double stability_boundary() const { return tab_.stability_boundary; }
 
  protected:
   bool do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) override;

@@ -20,6 +20,7 @@ class ImplicitRungeKutta final : public JacobianIntegrator {
   std::string name() const override { return tab_.method; }
   int order() const override { return tab_.order; }
   int error_order() const override;
+  void invalidate_jacobian() override { jacobian_valid_ = false; }
 
  protected:
   bool do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) override;

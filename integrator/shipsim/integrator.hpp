@@ -4,12 +4,14 @@
 // Workspace is allocated in initialize(); a step does not touch the heap.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "shipsim/ode_problem.hpp"
 
@@ -20,6 +22,23 @@ class IntegrationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// One switch of method `auto` between its explicit and its implicit method (auto_switching.hpp).
+struct SwitchRecord {
+  enum class Reason : std::int8_t {
+    kEigen,          // test (a): h|lambda| beyond the threshold on enough steps
+    kBeta,           // test (b): the second error estimate below the first on enough steps
+    kEigenAndBeta,   // both tests (integrator.auto_tests = both, or either with both firing)
+    kUnstableStep,   // fixed step: h|lambda| beyond the real stability boundary, step redone
+    kFailedStep,     // fixed step: the explicit step was not finite, step redone
+    kStabilityMargin // back to explicit: h|lambda| well inside its stability region
+  };
+  double t = 0;            // where the switch took effect [s]
+  bool to_implicit = true;
+  Reason reason = Reason::kEigen;
+  double h_lambda = 0;     // the estimate that decided it
+};
+const char* to_string(SwitchRecord::Reason r);
 
 struct Statistics {
   std::int64_t steps = 0;           // accepted
@@ -46,6 +65,13 @@ struct Statistics {
   bool stiff_beta_detected = false;
   double stiff_beta_first_t = std::numeric_limits<double>::quiet_NaN();
   double last_beta_ratio = -1;  // |err2| / |err1| of the last step, -1 if not applicable
+  // Method auto: which of its two methods takes the steps (-1: not a switching method), its
+  // switches, the first kMaxSwitchLog of them in order (reserved, so a switch does not allocate).
+  static constexpr std::size_t kMaxSwitchLog = 4096;
+  int active_method = -1;  // 0: explicit, 1: implicit
+  std::int64_t switches = 0;
+  std::int64_t implicit_steps = 0;  // accepted steps the implicit method took
+  std::vector<SwitchRecord> switch_log;
 
   double mean_convergence_rate() const {
     return convergence_rate_count ? convergence_rate_sum / static_cast<double>(convergence_rate_count)
@@ -62,7 +88,18 @@ struct SolverOptions {
   double stiffness_threshold = 0;            // h|lambda| bound; 0: the method's default
   bool dopri_counting = false;               // 15 hits / 6 resets instead of every flagged step
   int beta_successes = 15;                   // paper: beta = 15
+  // Method auto (auto_switching.hpp; the [integrator] auto_* keys): the test(s) that send it to
+  // the implicit method, after how many flagged steps (without 6 clean ones between, as dopri5
+  // counts), and the return: h|lambda| below auto_return_fraction x the explicit method's real
+  // stability boundary on auto_return_steps steps in a row.
+  enum class AutoTests { kEigen, kBeta, kEither, kBoth };
+  AutoTests auto_tests = AutoTests::kEigen;
+  int auto_persistence = 10;
+  int auto_return_steps = 10;
+  double auto_return_fraction = 0.5;
 };
+
+class AutoSwitching;
 
 class Integrator {
  public:
@@ -119,6 +156,9 @@ class Integrator {
   virtual bool do_advance(double t_out, const StopCondition& stop);
   // Called by initialize() after the state is set (allocate solver memory here).
   virtual void do_start(double /*t0*/, const Vec& /*y0*/) {}
+  // Adaptive mode, after an accepted step of size h: a method may revise the controller's next
+  // step h_next (auto, after a switch of error estimator); true also clears the PI memory.
+  virtual bool revise_next_step(double /*h*/, double& /*h_next*/) { return false; }
   // Records an accepted step to (t, y) made by an overriding do_advance().
   void accept_step(double t, const Vec& y, double h);
   // Steppers report this step's stiffness indicators (NaN/negative: not available) before
@@ -141,6 +181,8 @@ class Integrator {
   Statistics stats_;
 
  private:
+  // Method auto drives two complete integrators step by step through their do_step().
+  friend class AutoSwitching;
   bool take_fixed_step(double t, double h);
   void apply_stiffness_tests(double t);
   SolverOptions options_;

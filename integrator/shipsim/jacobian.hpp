@@ -11,6 +11,11 @@
 namespace shipsim::ode {
 
 class JacobianIntegrator : public Integrator {
+ public:
+  // The state jumped (method auto resumes this method after a stretch of the other): a Jacobian
+  // kept for reuse is stale. Methods that form J every step need nothing.
+  virtual void invalidate_jacobian() {}
+
  protected:
   void do_initialize(int n) override;
   // J_ (and ft_ if with_ft) at (t, y), given f0 = f(t, y).

@@ -23,6 +23,7 @@ struct MethodPrefix {
   std::string prefix;
   std::string description;
   std::function<std::unique_ptr<Integrator>(const std::string& rest)> make;  // nullptr if unknown
+  std::string placeholder;  // what follows the prefix, for listings: "<TABLE>"
 };
 
 // One registration function per family (defined next to its steppers).
@@ -30,6 +31,7 @@ void register_explicit_methods(std::vector<MethodEntry>& out);
 void register_implicit_methods(std::vector<MethodEntry>& out);
 void register_rosenbrock_methods(std::vector<MethodEntry>& out);
 void register_sundials_methods(std::vector<MethodEntry>& out, std::vector<MethodPrefix>& prefixes);
+void register_auto_methods(std::vector<MethodEntry>& out, std::vector<MethodPrefix>& prefixes);
 
 const std::vector<MethodEntry>& method_registry();
 const std::vector<MethodPrefix>& method_prefixes();

@@ -2,8 +2,14 @@
 // messages: at each control instant t_k = t0 + k dt the state goes out, the rudder command comes
 // back, and the integrator advances to t_(k+1) with the command held. Capsize is declared when |roll|
 // exceeds the configured angle, located between the two steps that bracket it.
+//
+// Real-time mode (run.realtime_factor > 0; docs/PROTOCOL.md, "Real-time mode"): instant k is due
+// at wall time w0 + (t_k - t0) / factor (RealtimePacer); the state goes out when it is due and the
+// command held from it is the latest one received by then (RudderSource::latest_command), without
+// waiting; every interval that ends after the next instant's due time is reported with its lateness.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,6 +28,7 @@ struct RunSettings {
   double h = 0.05, rtol = 1e-6, atol = 1e-8;
   double t0 = 0, t_end = 60, output_dt = 0.1;
   double capsize_roll = 1.2;  // [rad]
+  double realtime_factor = 0;  // run.realtime_factor: 0 lock-step, else simulated s per wall s
   ode::SolverOptions solver;
   // Validates the [integrator] and [run] keys (method names, the step grid); throws ConfigError.
   static RunSettings from_config(const Config& c);
@@ -41,6 +48,12 @@ struct IntervalStats {
   std::int64_t force_calls = 0;
   double wall_step_s = 0, wall_total_s = 0;
   bool stiff_eigen = false, stiff_beta = false;
+  std::int64_t rudder_seq = 0;  // seq of the state whose command was held over this interval
+  // Real-time mode (all 0 in lock-step): the requested factor, this interval's lateness (how long
+  // after the next instant's due time its computation ended, 0 on time), intervals late so far and
+  // the largest lateness so far.
+  double realtime_factor = 0, late_s = 0, worst_overrun_s = 0;
+  std::int64_t overruns = 0;
 };
 
 struct RunEvent {
@@ -65,7 +78,21 @@ class Recorder {
 class RudderSource {
  public:
   virtual ~RudderSource() = default;
+  // Lock-step: waits for the answer to the state `s` just published.
   virtual double command(const StateSample& s) = 0;
+
+  // Real-time mode: the command to hold from the state `s` just published, without waiting for
+  // its answer: the latest command received so far, and the seq of the state it answered. A
+  // source that answers at once (in process: the law is a function call) has its answer to `s`
+  // already, so the default is command(s) itself, with no delay.
+  struct Answer {
+    double command = 0;
+    std::int64_t seq = -1;
+  };
+  virtual Answer latest_command(const StateSample& s) { return {command(s), s.seq}; }
+  // Real-time mode: passes the wall time until `t` (the next instant's due time). The default
+  // sleeps; a transport may handle its traffic meanwhile (and return early on a stop request).
+  virtual void idle_until(std::chrono::steady_clock::time_point t);
 };
 
 struct RunResult {

@@ -35,7 +35,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 std::string allowed_methods() {
   std::string s = joined(method_names());
-  for (const auto& p : method_prefixes()) s += ", " + p.prefix + "<table>";
+  for (const auto& p : method_prefixes()) s += ", " + p.prefix + p.placeholder;
   return s;
 }
 
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       ("atol", po::value<double>(), "adaptive: absolute tolerance (default: = rtol)")
       ("h0", po::value<double>(), "adaptive: initial step (default: Hairer's estimate for the method's order)")
       ("t-end", po::value<double>(), "end time (default: the problem's standard one)")
-      ("lambda", po::value<double>(), "linear, prothero-robinson: lambda (default -1, -1000)")
+      ("lambda", po::value<double>(), "linear, prothero-robinson, stiffness-pulse: lambda (default -1, -1000; the stiff plateau, -1e4)")
       ("mu", po::value<double>(), "vdpol: mu (default 1000)")
       ("roll-m0", po::value<double>(), "ship-roll: excitation moment amplitude [N m]")
       ("roll-omega", po::value<double>(), "ship-roll: excitation frequency [rad/s] (default: natural)")
@@ -187,6 +187,21 @@ int main(int argc, char** argv) {
       j.key("mean_convergence_rate");
       if (rate >= 0) j.value(rate); else j.null();
       j.key("wall_s").value(wall);
+      if (s.active_method >= 0) {
+        // Method auto: every switch (time, direction, the test that triggered it).
+        j.key("implicit_steps").value(s.implicit_steps);
+        j.key("switches").value(s.switches);
+        j.key("switch_log").begin_array();
+        for (const auto& w : s.switch_log) {
+          j.begin_object();
+          j.key("t").value(w.t);
+          j.key("to").value(w.to_implicit ? "implicit" : "explicit");
+          j.key("test").value(to_string(w.reason));
+          j.key("h_lambda").value(w.h_lambda);
+          j.end_object();
+        }
+        j.end_array();
+      }
       j.end_object();
       j.key("error");
       if (ref) j.value(error); else j.null();
@@ -204,6 +219,14 @@ int main(int argc, char** argv) {
                 << s.f_evals << ", Jacobians " << s.jacobian_evals << ", LU " << s.lu_decompositions
                 << ", Newton iterations " << s.newton_iterations << ", " << wall << " s\n";
       if (ref) std::cout << "max |error| = " << error << " (" << problem->reference_source() << ")\n";
+      if (s.active_method >= 0) {
+        std::cout << s.switches << " switches, " << s.implicit_steps << " of " << s.steps
+                  << " steps implicit\n";
+        for (const auto& w : s.switch_log) {
+          std::cout << "  t = " << w.t << ": to " << (w.to_implicit ? "implicit" : "explicit") << " ("
+                    << to_string(w.reason) << ", h|lambda| = " << w.h_lambda << ")\n";
+        }
+      }
     }
     return 0;
   });

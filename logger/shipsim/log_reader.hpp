@@ -12,9 +12,12 @@
 #include <vector>
 
 #include <shipsim/event_t.hpp>
+#include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/run_info_t.hpp>
 #include <shipsim/ship_state_t.hpp>
 #include <shipsim/solver_stats_t.hpp>
+
+#include "shipsim/compare.hpp"
 
 namespace shipsim::logs {
 
@@ -35,6 +38,7 @@ void for_each_event(const std::string& path, const std::function<void(const RawE
 struct Summary {
   std::optional<run_info_t> run_info;
   std::string scenario, method, transport;
+  std::string autopilot;  // who answered RUDDER_CMD (its `autopilot` field; distinct names joined by "; ")
   double t_end_s = 0;
   std::optional<ship_state_t> final_state;
   double max_abs_roll_deg = 0;
@@ -50,16 +54,52 @@ struct Summary {
   std::map<std::string, std::int64_t> seq_gaps;   // missing sequence numbers per channel
   std::int64_t unknown_messages = 0;              // fingerprint of no shipsim type
   std::int64_t bad_messages = 0;                  // known fingerprint, failed to decode
+  // Real-time mode (run.realtime_factor > 0; absent in lock-step), from the SOLVER_STATS.
+  struct Realtime {
+    double factor = 0;                 // requested simulated seconds per wall second
+    std::int64_t intervals = 0;        // control intervals computed
+    std::int64_t overruns = 0;         // intervals whose computation ended after their deadline
+    double fraction_on_time = 0;       // 1 - overruns / intervals
+    double worst_overrun_s = 0;        // largest lateness [s]
+    double mean_command_age = 0;       // mean of seq - rudder_seq: how many intervals old the held
+                                       // command was (1 over LCM, 0 in process) [intervals]
+  };
+  std::optional<Realtime> realtime;
 };
 
 Summary summarize(const std::string& path);
 void write_json(const Summary& s, std::ostream& out);
 void write_text(const Summary& s, std::ostream& out);
 
-// CSV of one channel (SHIPSIM_STATE or SHIPSIM_SOLVER_STATS so far): a header with names and
-// units, then one row per message, doubles with 17 significant digits.
+// CSV of one channel (its messages decoded by fingerprint: ship_state_t, solver_stats_t,
+// rudder_cmd_t or event_t): a header of names with their units in the name (t_s, phi_rad, ...),
+// then one row per message, doubles with 17 significant digits, text fields quoted.
 // Throws std::invalid_argument for a channel it cannot tabulate.
 void write_csv(const std::string& path, const std::string& channel, std::ostream& out);
+
+// The first RUN_INFO of a log, if any.
+std::optional<run_info_t> read_run_info(const std::string& path);
+
+// Sequence numbers of one channel (request/reply channels: per client, by request id).
+struct ChannelSeq {
+  std::int64_t messages = 0;   // messages on the channel
+  std::int64_t repeats = 0;    // messages whose number was seen before (re-sent states, retries)
+  std::int64_t first = 0, last = 0;
+  std::int64_t missing = 0;    // numbers between first and last never seen
+  std::vector<std::pair<std::int64_t, std::int64_t>> ranges;  // the missing ones, [from, to]
+  bool numbered = false;       // a type with a seq or request id
+};
+// Per channel (a request/reply channel once per client: "SHIPSIM_FORCE_REQUEST#<client id>").
+std::map<std::string, ChannelSeq> sequence_report(const std::string& path);
+
+// A signal of the ship states (ship_state_t, any channel; a state re-sent with the same seq counts
+// once), in SI units: x, y, z (heave), roll, pitch, yaw [rad], surge, sway, heave_velocity [m/s],
+// roll_rate, pitch_rate, yaw_rate [rad/s], rudder, rudder_cmd [rad], wave_elevation [m].
+const std::vector<std::string>& signal_names();
+bool is_angle_signal(const std::string& name);  // roll, pitch, yaw, rudder, rudder_cmd
+std::string signal_unit(const std::string& name);
+// Throws std::invalid_argument for an unknown signal or a log without states.
+TimeSeries read_signal(const std::string& path, const std::string& name);
 
 // Writes events to a log in the lcm-logger format (used by shipsim-run).
 class LogWriter {

@@ -75,5 +75,10 @@ TEST(Config, ResolvedIniReloadsToTheSameValues) {
   for (const auto& k : Config::schema()) {
     if (k.is_path) continue;  // written resolved
     EXPECT_EQ(a.str(k.key), b.str(k.key)) << k.key;
+    // Whether a key was set survives too (ship.roll_damping = auto decides by it).
+    EXPECT_EQ(a.is_set(k.key), b.is_set(k.key)) << k.key;
   }
+  EXPECT_TRUE(b.is_set("wave.height_m"));
+  EXPECT_FALSE(b.is_set("ship.roll_damping_ratio"));
+  EXPECT_EQ(Config::from_ini_text(b.to_ini(), "again").to_ini(), b.to_ini());
 }

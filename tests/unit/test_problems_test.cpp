@@ -47,7 +47,7 @@ void expect_jacobian_matches(TestProblem& p, double t, const Vec& y, const std::
 }  // namespace
 
 TEST(TestProblems, AnalyticJacobiansMatchDifferences) {
-  ASSERT_EQ(problem_names().size(), 9u);
+  ASSERT_EQ(problem_names().size(), 10u);
   for (const auto& name : problem_names()) {
     auto p = make_problem(name);
     ASSERT_NE(p, nullptr) << name;

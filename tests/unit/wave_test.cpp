@@ -77,3 +77,34 @@ TEST(Waves, MessageRoundTripIsExactAndRejectsGarbage) {
   m.num_components = 3;  // arrays do not match
   EXPECT_FALSE(from_message(m, g));
 }
+
+TEST(Waves, HugeFiniteDepthIsDeepWaterWithoutOverflow) {
+  // k h far beyond cosh's overflow (~710): the finite-depth forms must give the deep-water values.
+  for (double depth : {1e4, 1e7}) {
+    const WaveField deep = regular_wave(2.0, 6.0, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0);
+    const WaveField finite = regular_wave(2.0, 6.0, 0.5, 0.2, depth, 0.0, 0.0, 0.0);
+    ASSERT_GT(finite.components[0].k * depth, 1000.0);
+    const Kinematics kd(deep), kf(finite);
+    for (double z : {-0.5, 0.0, 3.0, 20.0}) {
+      const double pd = kd.pressure(3, 4, z, 1.1), pf = kf.pressure(3, 4, z, 1.1);
+      ASSERT_TRUE(std::isfinite(pf)) << depth << " " << z;
+      EXPECT_NEAR(pf, pd, 1e-9 * std::max(1.0, std::abs(pd)));
+      double vd[3], vf[3];
+      kd.velocity(3, 4, z, 1.1, vd);
+      kf.velocity(3, 4, z, 1.1, vf);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_TRUE(std::isfinite(vf[i]));
+        EXPECT_NEAR(vf[i], vd[i], 1e-12);
+      }
+    }
+  }
+  // And a moderate depth still equals the textbook cosh/sinh ratios.
+  const double h = 30.0;
+  const WaveField f = regular_wave(2.0, 8.0, 0.0, 0.0, h, 0.0, 0.0, 0.0);
+  const Kinematics kin(f);
+  const double k = f.components[0].k;
+  const double zeta = kin.elevation(0, 0, 0);
+  const double d = 5.0;
+  const double dyn = kin.pressure(0, 0, d - zeta, 0) / (kWaterDensity * kGravity) - (d - zeta);
+  EXPECT_NEAR(dyn, zeta * std::cosh(k * (h - d)) / std::cosh(k * h), 1e-12);
+}

@@ -1,0 +1,151 @@
+// The log library (logger/): the paper's Table 1 measure against hand-computed values, sequence
+// gaps and repeats on a log written here, states read once per seq, the CSV of the rudder commands
+// and the summary's record of who answered them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <shipsim/force_request_t.hpp>
+#include <shipsim/rudder_cmd_t.hpp>
+
+#include "shipsim/compare.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/log_reader.hpp"
+
+using namespace shipsim;
+using namespace shipsim::logs;
+
+namespace {
+
+template <class Msg>
+std::vector<std::uint8_t> encode(const Msg& m) {
+  std::vector<std::uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+ship_state_t state(std::int64_t seq, double t, double roll) {
+  ship_state_t s{};
+  s.seq = seq;
+  s.utime = static_cast<std::int64_t>(std::llround(t * 1e6));
+  s.t_s = t;
+  s.eta[3] = roll;
+  return s;
+}
+
+std::string temp_log(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("shipsim-log-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+}  // namespace
+
+TEST(Compare, LinearSignalsOnDifferentGrids) {
+  // Reference r = 2t on [0, 10] every 0.1 s; compared a = 2t + 1 every 0.25 s from 0.5 to 12 s.
+  // Linear interpolation is exact here: |a - r| = 1 everywhere; max |r| on the common interval
+  // [0.5, 10] is 20, so D = 100 * 1 / 20 = 5 %, on the 96 reference samples 0.5, 0.6, ..., 10.
+  TimeSeries r, a;
+  for (int i = 0; i <= 100; ++i) {
+    r.t.push_back(0.1 * i);
+    r.v.push_back(2 * 0.1 * i);
+  }
+  for (int i = 2; i <= 48; ++i) {
+    a.t.push_back(0.25 * i);
+    a.v.push_back(2 * 0.25 * i + 1);
+  }
+  const Difference d = average_abs_difference(a, r);
+  EXPECT_NEAR(d.percent, 5.0, 1e-9);
+  EXPECT_NEAR(d.mean_abs, 1.0, 1e-12);
+  EXPECT_NEAR(d.max_abs, 1.0, 1e-12);
+  EXPECT_NEAR(d.ref_peak, 20.0, 1e-12);
+  EXPECT_EQ(d.points, 96u);
+  EXPECT_NEAR(d.t_first, 0.5, 1e-12);
+  EXPECT_NEAR(d.t_last, 10.0, 1e-12);
+  // A uniform grid of 0.5 s over [0.5, 10]: 20 points, the same answer.
+  const Difference u = average_abs_difference(a, r, 0.5);
+  EXPECT_EQ(u.points, 20u);
+  EXPECT_NEAR(u.percent, 5.0, 1e-9);
+}
+
+TEST(Compare, MeanOfAbsoluteDifferencesOverThePeak) {
+  // r = (1, -2, 4, -1), a = (1.5, -2, 3, 0): |a - r| = (0.5, 0, 1, 1), mean 0.625, peak 4:
+  // D = 15.625 %.
+  const TimeSeries r{{0, 1, 2, 3}, {1, -2, 4, -1}};
+  const TimeSeries a{{0, 1, 2, 3}, {1.5, -2, 3, 0}};
+  EXPECT_NEAR(average_abs_difference(a, r).percent, 15.625, 1e-12);
+  // Swapping the roles changes the peak: 0.625 / 3 = 20.8333 %.
+  EXPECT_NEAR(average_abs_difference(r, a).percent, 100 * 0.625 / 3, 1e-12);
+}
+
+TEST(Compare, HeadingsAreComparedAcrossTheWrap) {
+  const TimeSeries r{{0, 1}, {kPi - 0.01, kPi - 0.01}};
+  const TimeSeries a{{0, 1}, {-kPi + 0.01, -kPi + 0.01}};
+  EXPECT_NEAR(average_abs_difference(a, r, 0, true).mean_abs, 0.02, 1e-12);
+  EXPECT_NEAR(average_abs_difference(a, r, 0, false).mean_abs, 2 * kPi - 0.02, 1e-12);
+}
+
+TEST(Compare, RejectsWhatHasNoAnswer) {
+  const TimeSeries r{{0, 1}, {1, 1}};
+  EXPECT_THROW(average_abs_difference(TimeSeries{{2, 3}, {1, 1}}, r), std::invalid_argument);
+  EXPECT_THROW(average_abs_difference(r, TimeSeries{{0, 1}, {0, 0}}), std::invalid_argument);
+  EXPECT_THROW(average_abs_difference(TimeSeries{{1, 0}, {1, 1}}, r), std::invalid_argument);
+  EXPECT_THROW(average_abs_difference(TimeSeries{}, r), std::invalid_argument);
+}
+
+TEST(LogReader, GapsRepeatsSignalsAndAutopilot) {
+  const std::string path = temp_log("gaps.lcmlog");
+  {
+    LogWriter w(path);
+    // States 0, 1, 2, 2 (re-sent), 4, 5, 9: missing 3 and 6-8, one repeat.
+    const std::int64_t seqs[] = {0, 1, 2, 2, 4, 5, 9};
+    for (std::int64_t s : seqs) w.write("SHIPSIM_STATE", encode(state(s, 0.1 * static_cast<double>(s), 0.01 * static_cast<double>(s))));
+    // Force requests of two clients: client 7 sends 1, 2, 3; client 8 sends 1, 3.
+    for (auto [client, id] : {std::pair{7, 1}, {7, 2}, {8, 1}, {7, 3}, {8, 3}}) {
+      force_request_t rq{};
+      rq.client_id = client;
+      rq.request_id = id;
+      w.write("SHIPSIM_FORCE_REQUEST", encode(rq));
+    }
+    rudder_cmd_t rc{};
+    rc.seq = 0;
+    rc.rudder_cmd_rad = 0.1;
+    rc.autopilot = "lua \"example\", pd";
+    w.write("SHIPSIM_RUDDER_CMD", encode(rc));
+    w.write("NOT_OURS", {1, 2, 3, 4, 5, 6, 7, 8, 9});
+  }
+  const auto rep = sequence_report(path);
+  const ChannelSeq& st = rep.at("SHIPSIM_STATE");
+  EXPECT_EQ(st.messages, 7);
+  EXPECT_EQ(st.repeats, 1);
+  EXPECT_EQ(st.first, 0);
+  EXPECT_EQ(st.last, 9);
+  EXPECT_EQ(st.missing, 4);
+  ASSERT_EQ(st.ranges.size(), 2u);
+  EXPECT_EQ(st.ranges[0], (std::pair<std::int64_t, std::int64_t>{3, 3}));
+  EXPECT_EQ(st.ranges[1], (std::pair<std::int64_t, std::int64_t>{6, 8}));
+  EXPECT_EQ(rep.at("SHIPSIM_FORCE_REQUEST#7").missing, 0);
+  EXPECT_EQ(rep.at("SHIPSIM_FORCE_REQUEST#8").missing, 1);
+  EXPECT_FALSE(rep.at("NOT_OURS").numbered);
+  EXPECT_EQ(rep.at("NOT_OURS").messages, 1);
+
+  const TimeSeries roll = read_signal(path, "roll");
+  ASSERT_EQ(roll.t.size(), 6u);  // the re-sent state once
+  EXPECT_NEAR(roll.t.back(), 0.9, 1e-12);
+  EXPECT_NEAR(roll.v.back(), 0.09, 1e-12);
+  EXPECT_THROW(read_signal(path, "heel"), std::invalid_argument);
+
+  const Summary s = summarize(path);
+  EXPECT_EQ(s.autopilot, "lua \"example\", pd");
+  EXPECT_EQ(s.seq_gaps.at("SHIPSIM_STATE"), 4);
+  std::ostringstream csv;
+  write_csv(path, "SHIPSIM_RUDDER_CMD", csv);
+  EXPECT_EQ(csv.str(),
+            "seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot\n"
+            "0,0,0.10000000000000001,0,\"lua \"\"example\"\", pd\"\n");
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
