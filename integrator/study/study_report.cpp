@@ -412,7 +412,7 @@ bool write_figures(const Study& s, const std::string& dir) {
                          std::find(names.begin(), names.end(), "radau-iia-3") != names.end();
   const std::string ex = have_pair ? "merson" : (names.empty() ? "" : names.front());
   const std::string im = have_pair ? "radau-iia-3" : (names.empty() ? "" : names.back());
-  gp << "set output '" << s.scenario << "_motions.png'\nset multiplot layout 2,1 title 'Motions, "
+  gp << "set output '" << s.scenario << "_motions.png'\nunset title\nset multiplot layout 2,1 title 'Motions, "
      << s.scenario << ": " << ex << " and " << im << "'\nset xlabel 'simulated time [s]'\n";
   if (!names.empty()) {
     gp << "set ylabel 'roll [deg]'\nplot " << file(ex, "motions") << " u 1:2 w l lw 2 t '" << ex

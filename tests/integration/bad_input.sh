@@ -1,15 +1,6 @@
 # A malformed scenario, an unknown key, a bad value, an unknown method and a broken hull file each
 # give one line naming the file (and line) or the override, and exit status 2; nothing is written.
 . "$(dirname "$0")/lib.sh"
-expect_error() {  # expect_error WHAT PATTERN COMMAND...
-  local what=$1 pattern=$2
-  shift 2
-  "$@" > "$TMP/out" 2> "$TMP/err"
-  local rc=$?
-  check "$what: exit status 2 (was $rc)" [ "$rc" = 2 ]
-  check "$what: one line on stderr ($(wc -l < "$TMP/err"))" [ "$(wc -l < "$TMP/err")" = 1 ]
-  check "$what: names '$pattern' ($(cat "$TMP/err"))" grep -qF -- "$pattern" "$TMP/err"
-}
 printf '[integrator]\nh = 0.05\nthis line is wrong\n' > "$TMP/malformed.ini"
 printf '[integrator]\nmethod = rk4\nstep = 0.1\n' > "$TMP/unknown.ini"
 printf 'shipsim-hull 1\nlpp 10\nbeam 2\ndepth 1\ndraft 0.5\nkg 0.5\nstation 0\n0 0\n1 oops\n' > "$TMP/broken.hull"

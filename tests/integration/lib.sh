@@ -30,6 +30,16 @@ check() {  # check DESCRIPTION COMMAND...: one assertion
     echo "FAILED: $what" >&2
   fi
 }
+# A bad input: exit status 2, one line on stderr that names PATTERN.
+expect_error() {  # expect_error WHAT PATTERN COMMAND...
+  local what=$1 pattern=$2
+  shift 2
+  "$@" > "$TMP/out" 2> "$TMP/err"
+  local rc=$?
+  check "$what: exit status 2 (was $rc)" [ "$rc" = 2 ]
+  check "$what: one line on stderr ($(wc -l < "$TMP/err"))" [ "$(wc -l < "$TMP/err")" = 1 ]
+  check "$what: names '$pattern' ($(cat "$TMP/err"))" grep -qF -- "$pattern" "$TMP/err"
+}
 finish() {
   # Loss diagnostics of this namespace (kernel UDP counters), for a failing run's log.
   [ "$failed" = 0 ] || awk '/^Udp:/ { n++ } n == 2 && /^Udp:/ { print "udp: InErrors " $4 ", RcvbufErrors " $6; exit }' /proc/net/snmp >&2

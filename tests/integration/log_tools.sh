@@ -66,15 +66,6 @@ for f in motions rudder step_time stiffness; do
 done
 
 # bad arguments: one line, exit status 2
-expect_error() {  # expect_error WHAT PATTERN COMMAND...
-  local what=$1 pattern=$2
-  shift 2
-  "$@" > "$TMP/out" 2> "$TMP/err"
-  local rc=$?
-  check "$what: exit status 2 (was $rc)" [ "$rc" = 2 ]
-  check "$what: one line on stderr ($(wc -l < "$TMP/err"))" [ "$(wc -l < "$TMP/err")" = 1 ]
-  check "$what: names '$pattern' ($(cat "$TMP/err"))" grep -qF -- "$pattern" "$TMP/err"
-}
 expect_error "compare with one log" "compare: expected two logs (A REF), got 1" "$LOG" compare "$TMP/lcm/run.lcmlog"
 expect_error "compare unknown signal" "unknown signal 'heel' (allowed: x, y, z, roll" \
   "$LOG" compare "$TMP/lcm/run.lcmlog" "$TMP/rk4/run.lcmlog" --signals roll,heel
