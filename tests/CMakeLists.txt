@@ -56,6 +56,7 @@ shipsim_net_test(concurrent_launches concurrent_launches.sh)
 shipsim_net_test(hull_killed hull_killed.sh)
 shipsim_net_test(bad_input bad_input.sh)
 shipsim_net_test(follow follow.sh)
+shipsim_net_test(from_log from_log.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
 shipsim_net_test(log_tools log_tools.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
