@@ -222,9 +222,11 @@ void resample(HullGeometry& g, int stations, int pps) {
         size_t i = 1;
         while (i + 1 < arc.size() && arc[i] < a) ++i;
         const double span = arc[i] - arc[i - 1];
-        const double t = span > 0 ? (a - arc[i - 1]) / span : 0.0;
-        out.push_back({s.points[i - 1].y + t * (s.points[i].y - s.points[i - 1].y),
-                       s.points[i - 1].z + t * (s.points[i].z - s.points[i - 1].z)});
+        const double t = span > 0 ? std::clamp((a - arc[i - 1]) / span, 0.0, 1.0) : 0.0;
+        // std::lerp stays within the two points (y0 + t (y1 - y0) gave -4e-16 for a section
+        // closing on the centreline: found by fuzz_hull).
+        out.push_back({std::lerp(s.points[i - 1].y, s.points[i].y, t),
+                       std::lerp(s.points[i - 1].z, s.points[i].z, t)});
       }
       s.points = std::move(out);
     }
@@ -242,8 +244,8 @@ void resample(HullGeometry& g, int stations, int pps) {
     Section s;
     s.x = x;
     for (size_t j = 0; j < a.points.size(); ++j) {
-      s.points.push_back({a.points[j].y + t * (b.points[j].y - a.points[j].y),
-                          a.points[j].z + t * (b.points[j].z - a.points[j].z)});
+      s.points.push_back({std::lerp(a.points[j].y, b.points[j].y, t),
+                          std::lerp(a.points[j].z, b.points[j].z, t)});
     }
     out.push_back(std::move(s));
   }
