@@ -54,7 +54,7 @@ verdict=$(awk -v w="$long_wall" -v t="$t_end" -v f="$full" 'BEGIN {
   echo "|---|---|---|---|"
   echo "| diffraction on | $t_end | $long_wall | $long_cpu |"
   echo
-  echo "Goal (under 120 s of wall time for 10800 s): **$verdict**. The run ended: \`$end_line\`"
+  echo "Goal (under 120 s of wall time for 10800 s): **$verdict**. The run ended: \`${end_line%%;*}\`"
   echo
   echo "## Cost per force evaluation (600 s runs, $evals evaluations)"
   echo

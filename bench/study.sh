@@ -22,13 +22,14 @@ command -v gnuplot >/dev/null || { echo "study.sh: gnuplot not found (scripts/bo
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 start=$(date +%s)
+cd "$root"  # scenario paths in study.json are relative to the checkout
 load=$(cut -d' ' -f1-3 /proc/loadavg)
 
-"$study" --scenario "$root/scenarios/capsize.ini" --transport inproc,lcm --repeats "$repeats" \
+"$study" --scenario "scenarios/capsize.ini" --transport inproc,lcm --repeats "$repeats" \
   --refine --out "$tmp/capsize" >/dev/null
-"$study" --scenario "$root/scenarios/beam_sea.ini" --transport inproc,lcm --repeats "$repeats" \
+"$study" --scenario "scenarios/beam_sea.ini" --transport inproc,lcm --repeats "$repeats" \
   --out "$tmp/beam_sea" >/dev/null
-"$study" --scenario "$root/scenarios/beam_sea_irregular.ini" --set integrator.t_end=100 --transport inproc \
+"$study" --scenario "scenarios/beam_sea_irregular.ini" --set integrator.t_end=100 --transport inproc \
   --repeats "$repeats" --out "$tmp/beam_sea_irregular" >/dev/null
 elapsed=$(( $(date +%s) - start ))
 

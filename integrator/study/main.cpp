@@ -181,7 +181,11 @@ int main(int argc, char** argv) {
 
     study::Study st;
     st.scenario = config.str("scenario.name");
-    st.scenario_file = runner.scenario.string();
+    // Paths in study.json are relative (to the working directory for the scenario, to DIR for the
+    // logs), so the file says nothing about the machine it was made on.
+    st.scenario_file = fs::path(scenario).is_absolute()
+                           ? fs::relative(runner.scenario, fs::current_path()).string()
+                           : fs::path(scenario).lexically_normal().string();
     st.h = h;
     st.adaptive = adaptive;
     st.rtol = settings.rtol;
@@ -223,6 +227,7 @@ int main(int argc, char** argv) {
             if (k == 0) {
               r = study::result_from(tr, m, transport, h, adaptive || own_steps);
               r.log_path = log;
+              r.log_in_dir = fs::relative(log, runner.out_dir).string();
               if (transport == transports.front()) {
                 for (int i = 0; i < study::kNumSignals; ++i) {
                   r.diff_reference[static_cast<std::size_t>(i)] =

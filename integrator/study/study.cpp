@@ -187,7 +187,7 @@ void write_json(const Study& s, std::ostream& out) {
     differences(j, m.diff_reference);
     j.key("difference_percent_vs_cvode");
     differences(j, m.diff_cvode);
-    j.key("log").value(m.log_path);
+    j.key("log").value(m.log_in_dir);
     j.end_object();
   }
   j.end_array();

@@ -67,7 +67,8 @@ struct MethodResult {
   std::int64_t implicit_steps = 0;
   std::array<std::optional<double>, kNumSignals> diff_reference{};  // vs radau-iia-3 at small h
   std::array<std::optional<double>, kNumSignals> diff_cvode{};      // vs tight cvode-bdf
-  std::string log_path;
+  std::string log_path;    // where this process reads it
+  std::string log_in_dir;  // relative to the study's DIR (what study.json says)
 };
 
 // Fills a result from one run's trajectory (statistics at the last stats message).
