@@ -93,11 +93,14 @@ target_link_libraries(sundials_test PRIVATE shipsim_integrator)
 target_compile_definitions(sundials_test PRIVATE SHIPSIM_ODE_TOOL="$<TARGET_FILE:shipsim-ode>")
 add_dependencies(sundials_test shipsim-ode)
 
-# The same agreement with the AVX2 and the SSE2 kernels (ignored where the CPU lacks them).
-add_test(NAME hull_kernel_test_x86_64_v3 COMMAND hull_kernel_test)
-add_test(NAME hull_kernel_test_x86_64 COMMAND hull_kernel_test)
-set_tests_properties(hull_kernel_test_x86_64_v3 PROPERTIES ENVIRONMENT SHIPSIM_KERNEL_ISA=x86-64-v3)
-set_tests_properties(hull_kernel_test_x86_64 PROPERTIES ENVIRONMENT SHIPSIM_KERNEL_ISA=x86-64)
+# The same agreement with the AVX-512, the AVX2 and the SSE2 kernels; a kernel the CPU cannot run
+# is reported as skipped, with the reason (tests/unit/pressure_kernel_test.cpp).
+foreach(isa x86-64-v4 x86-64-v3 x86-64)
+  string(REPLACE "-" "_" isa_name ${isa})
+  add_test(NAME hull_kernel_test_${isa_name} COMMAND hull_kernel_test)
+  set_tests_properties(hull_kernel_test_${isa_name} PROPERTIES ENVIRONMENT SHIPSIM_KERNEL_ISA=${isa}
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()
 # shipsim-hydrostatics against the box-barge and Wigley closed forms; its errors.
 shipsim_unit_test(hydrostatics_tool_test unit/hydrostatics_tool_test.cpp)
 target_link_libraries(hydrostatics_tool_test PRIVATE shipsim_common)
@@ -112,8 +115,8 @@ shipsim_unit_test(study_test unit/study_test.cpp)
 target_link_libraries(study_test PRIVATE shipsim_study)
 target_compile_definitions(study_test PRIVATE SHIPSIM_STUDY_TOOL="$<TARGET_FILE:shipsim-study>")
 add_dependencies(study_test shipsim-study)
-# lcm-spy decodes our types (only where CMake could build shipsim_types.jar: a JDK and liblcm-java).
-if(SHIPSIM_TYPES_JAR)
-  shipsim_net_test(lcm_spy lcm_spy.sh)
-  set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
-endif()
+# lcm-spy decodes our types; where CMake could not build shipsim_types.jar (no JDK or no
+# liblcm-java) the test reports a skip with the reason (exit 77).
+shipsim_net_test(lcm_spy lcm_spy.sh)
+set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
+set_tests_properties(lcm_spy PROPERTIES SKIP_RETURN_CODE 77)

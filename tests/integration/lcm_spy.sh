@@ -1,8 +1,14 @@
 # scripts/lcm-spy: the types jar decodes every message of a real log the way lcm-spy matches them
 # (by fingerprint, tests/tools/DecodeLog.java), the counts agree with shipsim-log, and the wrapper
 # starts lcm-spy on this Java (Debian's wrapper passes -Xincgc, which Java 17 rejects).
+# Without a JDK and liblcm-java CMake builds no jar: the test reports a skip (exit 77, ctest's
+# SKIP_RETURN_CODE) with the reason, instead of not being registered at all.
+if [ -z "${SHIPSIM_TYPES_JAR:-}" ]; then
+  echo "lcm_spy: SKIPPED: no shipsim_types.jar (CMake found no JDK >= 11 or no /usr/share/java/lcm.jar; apt-get install default-jdk-headless liblcm-java)"
+  exit 77
+fi
 . "$(dirname "$0")/lib.sh"
-jar=${SHIPSIM_TYPES_JAR:?}
+jar=$SHIPSIM_TYPES_JAR
 "$BIN/shipsim-run" --config "$ROOT/scenarios/capsize.ini" --set integrator.t_end=5 --out "$TMP/run" > /dev/null
 javac -nowarn -cp /usr/share/java/lcm.jar:"$jar" -d "$TMP/classes" "$ROOT/tests/tools/DecodeLog.java"
 java -cp /usr/share/java/lcm.jar:"$jar":"$TMP/classes" DecodeLog "$TMP/run/run.lcmlog" > "$TMP/java.txt"

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <cstdio>
 #include <random>
@@ -18,6 +19,7 @@
 #include "shipsim/froude_krylov.hpp"
 #include "shipsim/hull_geometry.hpp"
 #include "shipsim/hull_mesh.hpp"
+#include "pressure_kernel.hpp"
 
 #include <Eigen/Geometry>
 
@@ -116,7 +118,24 @@ void expect_agreement(const Ship& s, const wave::WaveField& sea, int poses, std:
 
 }  // namespace
 
-TEST(PressureKernel, AgreesWithReferenceInCalmWaterAndRegularWaves) {
+// The kernel these tests exercise: the highest the CPU runs, or the one SHIPSIM_KERNEL_ISA names
+// (ctest runs the binary once per level). pressure_kernel.cpp falls back to a lower kernel when the
+// CPU lacks the one asked for; testing that one again under the asked name would claim a test of a
+// kernel that never ran, so each test is skipped instead, with the reason.
+class PressureKernel : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* asked = std::getenv("SHIPSIM_KERNEL_ISA");
+    const char* running = kernel::table().name;
+    if (asked != nullptr && std::strcmp(asked, running) != 0) {
+      GTEST_SKIP() << "SHIPSIM_KERNEL_ISA=" << asked << " asks for a kernel this CPU cannot run "
+                   << "(it lacks the instructions: " << running << " would run instead)";
+    }
+    std::printf("pressure kernel: %s\n", running);
+  }
+};
+
+TEST_F(PressureKernel, AgreesWithReferenceInCalmWaterAndRegularWaves) {
   const Ship fv = ship("../hulls/fishing_vessel.hull", 41, 16);
   expect_agreement(fv, wave::WaveField{}, 40, 1, "calm");
   expect_agreement(fv, wave::regular_wave(2.0, 9.0, 0.5 * kPi, 0.3, 0, 0, 0, 0), 40, 2, "regular");
@@ -124,7 +143,7 @@ TEST(PressureKernel, AgreesWithReferenceInCalmWaterAndRegularWaves) {
                    "steep regular with ramp");
 }
 
-TEST(PressureKernel, AgreesWithReferenceInIrregularSeas) {
+TEST_F(PressureKernel, AgreesWithReferenceInIrregularSeas) {
   const Ship fv = ship("../hulls/fishing_vessel.hull", 41, 16);
   std::mt19937_64 rng(7);
   expect_agreement(fv, random_sea(rng, 50, 3.0), 25, 4, "50 components");
@@ -134,7 +153,7 @@ TEST(PressureKernel, AgreesWithReferenceInIrregularSeas) {
   expect_agreement(fv, random_sea(rng, 20, 2.0, 15.0), 20, 8, "finite depth 15 m");
 }
 
-TEST(PressureKernel, AgreesWithReferenceOnBuiltInHullsAndUnstructuredMeshes) {
+TEST_F(PressureKernel, AgreesWithReferenceOnBuiltInHullsAndUnstructuredMeshes) {
   std::mt19937_64 rng(11);
   const Ship box = ship("box:L=40,B=8,D=4,T=2", 21, 12);
   expect_agreement(box, random_sea(rng, 30, 2.0), 20, 12, "box");
@@ -146,7 +165,7 @@ TEST(PressureKernel, AgreesWithReferenceOnBuiltInHullsAndUnstructuredMeshes) {
   expect_agreement(shuffled, random_sea(rng, 30, 3.0), 20, 14, "unstructured");
 }
 
-TEST(PressureKernel, LargeHeelAndCapsizedPosesAgree) {
+TEST_F(PressureKernel, LargeHeelAndCapsizedPosesAgree) {
   const Ship fv = ship("../hulls/fishing_vessel.hull", 41, 16);
   std::mt19937_64 rng(21);
   const wave::WaveField sea = random_sea(rng, 40, 3.0);
@@ -162,7 +181,7 @@ TEST(PressureKernel, LargeHeelAndCapsizedPosesAgree) {
   }
 }
 
-TEST(PressureKernel, DeterministicAndAllocationFree) {
+TEST_F(PressureKernel, DeterministicAndAllocationFree) {
   const Ship fv = ship("../hulls/fishing_vessel.hull", 41, 16);
   std::mt19937_64 rng(31);
   const wave::WaveField small = random_sea(rng, 60, 3.0), large = random_sea(rng, 400, 3.0);

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "inprocess.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/hull_model.hpp"
+#include "shipsim/hydrostatics.hpp"
 #include "shipsim/simulation.hpp"
+#include "shipsim/wave_field.hpp"
 
 using namespace shipsim;
 
@@ -99,4 +103,74 @@ TEST(SignConventions, PdAutopilotSteersBackToItsHeading) {
   y(idx::r) = 0;
   y(idx::psi) = deg2rad(350);  // wraps to -10 deg
   EXPECT_GT(pd.command(0, y), 0.0);
+}
+
+// CONVENTIONS.md, "Units and frames": theta = k (x cos chi + y sin chi) - omega t + eps, chi the
+// direction of travel from north, clockwise, chi = initial heading + relative heading. Checked for
+// headings other than following and head seas, against the formula evaluated here (deep water:
+// k = omega^2 / g), at points spread over a wave length and a period.
+TEST(SignConventions, WavePhaseFollowsTheDirectionOfTravelForEveryHeading) {
+  const double a = 1.0, w = 2 * kPi / 9.0, k = w * w / wave::kGravity, eps = deg2rad(40);
+  for (double psi0 : {0.0, 30.0, 200.0}) {
+    for (double mu : {45.0, 90.0, 135.0, 270.0, 315.0}) {
+      const Config c = Config::load(
+          std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini",
+          {"wave.ramp_s=0", "wave.phase_deg=40", "initial.heading_deg=" + std::to_string(psi0),
+           "wave.relative_heading_deg=" + std::to_string(mu)});
+      const wave::WaveField f = wave::from_config(c);
+      ASSERT_EQ(f.components.size(), 1u);
+      const double chi = deg2rad(psi0 + mu);
+      EXPECT_NEAR(std::remainder(f.components[0].direction - chi, 2 * kPi), 0.0, 1e-12)
+          << psi0 << " " << mu;
+      const wave::Kinematics kin(f);
+      for (int i = 0; i < 20; ++i) {
+        const double x = 13.0 * i - 100, y = 70.0 - 9.0 * i, t = 0.45 * i;
+        const double expected = a * std::cos(k * (x * std::cos(chi) + y * std::sin(chi)) - w * t + eps);
+        EXPECT_NEAR(kin.elevation(x, y, t), expected, 1e-9) << psi0 << " " << mu << " " << i;
+      }
+      // The crest at the origin at t0 is found d metres along chi at t0 + d k / omega.
+      const double t0 = eps / w, d = 25.0;
+      EXPECT_NEAR(kin.elevation(0, 0, t0), a, 1e-12);
+      EXPECT_NEAR(kin.elevation(d * std::cos(chi), d * std::sin(chi), t0 + d * k / w), a, 1e-9);
+    }
+  }
+}
+
+// CONVENTIONS.md: relative heading 90 deg is a beam sea travelling toward starboard. The incident
+// pressure pushes the ship the way the water slopes down: while a crest approaches from port (the
+// surface at G at its mean level and rising, phase pi/2) the lateral Froude-Krylov force points to
+// starboard (+y body), a quarter period after the crest passed (phase -pi/2) to port; waves from
+// starboard (270 deg) reverse both. Checked at a heading of 30 deg, so body and earth axes differ.
+TEST(SignConventions, BeamSeaPushesTheShipTheWayTheWavesTravelWhileACrestApproaches) {
+  for (double mu : {90.0, 270.0}) {
+    Ship ship({"wave.ramp_s=0", "initial.heading_deg=30", "initial.speed_mps=0",
+               "wave.relative_heading_deg=" + std::to_string(mu)});
+    const wave::WaveField f = wave::from_config(ship.config);
+    const wave::Component& wc = f.components[0];
+    const StateVector y = initial_state(ship.config, ship.model.properties());
+    const double theta0 =
+        wc.k * (y(idx::x) * std::cos(wc.direction) + y(idx::y) * std::sin(wc.direction)) + wc.phase;
+    const wave::Kinematics kin(f);
+    const double toward_starboard = mu == 90.0 ? 1.0 : -1.0;
+    for (double theta : {kPi / 2, -kPi / 2}) {
+      // theta0 - omega t = theta (mod 2 pi), t in [0, T)
+      const double period = 2 * kPi / wc.omega;
+      const double t = std::fmod(std::fmod((theta0 - theta) / wc.omega, period) + period, period);
+      EXPECT_NEAR(kin.elevation(y(idx::x), y(idx::y), t), 0.0, 1e-9);
+      hull::Breakdown b;
+      ship.model.force(t, y, &b);
+      const double fy = b[hull::kFroudeKrylov](1) + b[hull::kHydrostatic](1);
+      const double rising = theta > 0 ? 1.0 : -1.0;
+      std::printf("beam sea %g deg, phase %+.2f: lateral Froude-Krylov force %.4g N\n", mu, theta, fy);
+      EXPECT_GT(toward_starboard * rising * fy, 0.0) << mu << " " << theta;
+      // The magnitude against the long-wave limit (wave length 126 m, 17 beams): the pressure
+      // gradient rho g k a e^{-k d} over the displaced volume, d the depth of the centre of
+      // buoyancy; the finite beam lowers it by about (kB)^2/24 = 0.6 %. Measured ratio 0.996.
+      const hull::Particulars part = ship.model.hydrostatics().particulars();
+      const double long_wave = wave::kWaterDensity * wave::kGravity * part.displacement_m3 * wc.k *
+                               wc.amplitude * std::exp(-wc.k * (part.draft_m - part.kb_m));
+      std::printf("  long-wave limit %.4g N (ratio %.4f)\n", long_wave, std::abs(fy) / long_wave);
+      EXPECT_NEAR(std::abs(fy) / long_wave, 1.0, 0.02) << mu << " " << theta;
+    }
+  }
 }

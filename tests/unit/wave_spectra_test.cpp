@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -567,6 +568,24 @@ TEST(WaveRealisation, SeedsGiveThePinnedTable) {
       EXPECT_EQ(c.omega, p.omega[i]) << p.seed << " " << i;
       EXPECT_NEAR(c.amplitude, p.amplitude[i], 1e-14 * p.amplitude[i]) << p.seed << " " << i;
     }
+    // The amplitudes against the spectrum's closed form, not the code's own output: the ITTC
+    // spectrum S = A w^-5 exp(-B w^-4) (A = 5/16 Hs^2 wp^4, B = 5/4 wp^4) integrates to
+    // A/(4B) exp(-B w^-4) = Hs^2/16 exp(-B w^-4), so a bin [w0, w1] of the 100 equal bins of
+    // 0.25..3.25 rad/s holds Hs^2/16 (exp(-B/w1^4) - exp(-B/w0^4)), and a = sqrt(2 E). The code
+    // integrates numerically (8-point Gauss-Legendre panels, 41 per bin); measured largest relative
+    // difference 6.6e-13 (the quadrature error of the low bins, where S rises steeply; rounding
+    // elsewhere), bound 2e-12. A wrong normalisation, bin or factor 2 is off by 1e-3 or more.
+    const double wp = 2 * kPi / 7.4, b4 = 1.25 * std::pow(wp, 4), hs = 2.5;
+    double worst = 0;
+    for (size_t i = 0; i < f.components.size(); ++i) {
+      const double w0 = 0.25 + 0.03 * static_cast<double>(i), w1 = w0 + 0.03;
+      const double e = hs * hs / 16 * (std::exp(-b4 / std::pow(w1, 4)) - std::exp(-b4 / std::pow(w0, 4)));
+      const double a = std::sqrt(2 * e);
+      worst = std::max(worst, std::abs(f.components[i].amplitude / a - 1));
+    }
+    std::printf("seed %llu: amplitudes against the closed form, largest relative difference %.2e\n",
+                static_cast<unsigned long long>(p.seed), worst);
+    EXPECT_LT(worst, 2e-12) << p.seed;
   }
 }
 
