@@ -565,8 +565,9 @@ Best best_of(const std::vector<Row>& rows, const std::vector<std::string>& metho
 }
 
 // Error levels inside the reference method's range of errors (at most 1e-2) that one of `ours`
-// reaches: up to three decades (or half decades), loosest, middle and tightest, and the DESIGN
-// bar's level if it qualifies.
+// reaches: up to three decades (or half decades), loosest, middle and tightest, and the target level
+// (ProblemInfo::bar_error: the error of the project's stiff target, see `info` in report()) if it
+// qualifies.
 std::vector<double> levels(const std::vector<Row>& rows, const std::string& reference,
                            const std::vector<std::string>& ours, double bar) {
   const auto [rlo, rhi] = span(rows, reference);
@@ -669,6 +670,10 @@ int report(const boost::program_options::variables_map& vm) {
     }
   }
 
+  // The error levels of the project's stiff target, set before this bench existed from a CVODE
+  // (BDF, dense, difference Jacobian) measurement on another machine: HIRES 6e-6 in about 1.2 ms,
+  // VDPOL 2e-6 in 2.4 ms, OREGO 9e-7 in 4 ms. Only the error levels are used; the times compared
+  // are cvode-bdf's, measured in this run.
   std::map<std::string, ProblemInfo> info = {
       {"hires", {"HIRES (n = 8, t = 0 .. 321.8122)", "", 6e-6, 1.2}},
       {"vdpol", {"VDPOL (mu = 1000, t = 0 .. 2000)", "", 2e-6, 2.4}},
@@ -732,7 +737,7 @@ int report(const boost::program_options::variables_map& vm) {
         const Best bw = best_of(pr, kOurStiff, e, false), bf = best_of(pr, kOurStiff, e, true);
         worst_wall = std::max(worst_wall, bw.cost / cw);
         best_wall = std::min(best_wall, bw.cost / cw);
-        std::cout << "| " << level_name(e) << (e == pi.bar_error ? " (DESIGN bar)" : "") << " | "
+        std::cout << "| " << level_name(e) << (e == pi.bar_error ? " (target)" : "") << " | "
                   << fixed_fmt(1e3 * cw, 3) << " | " << fixed_fmt(1e3 * bw.cost, 3) << " (" << bw.method << ") | "
                   << fixed_fmt(bw.cost / cw, 2) << " | " << fixed_fmt(cf, 0) << " | " << fixed_fmt(bf.cost, 0) << " ("
                   << bf.method << ") | " << fixed_fmt(bf.cost / cf, 2) << " |\n";
