@@ -3,20 +3,30 @@
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/capsize.ini" "$TMP/capsize.ini"
 "$LAUNCH" --scenario "$TMP/capsize.ini" --set integrator.t_end=10 --method merson --out "$TMP/a" > /dev/null 2>&1
-check "the original run" [ -s "$TMP/a/run.lcmlog" ]
+check "the original run (exit $?)" [ $? = 0 -a -s "$TMP/a/run.lcmlog" ]
 "$LAUNCH" --from-log "$TMP/a/run.lcmlog" --out "$TMP/b" > "$TMP/b.out" 2>&1
-check "the rerun ran (exit $?: $(tail -n 1 "$TMP/b.out"))" [ -s "$TMP/b/run.lcmlog" ]
+rc=$?
+check "the rerun ran (exit $rc: $(tail -n 1 "$TMP/b.out"))" [ $rc = 0 -a -s "$TMP/b/run.lcmlog" ]
 check "its scenario is kept beside the log" grep -q "^method = merson" "$TMP/b/from-log.ini"
 "$BIN/shipsim-log" csv "$TMP/a/run.lcmlog" --channel SHIPSIM_STATE | sort -u > "$TMP/a.csv"
 "$BIN/shipsim-log" csv "$TMP/b/run.lcmlog" --channel SHIPSIM_STATE | sort -u > "$TMP/b.csv"
 check "the rerun's states are bit-identical ($(wc -l < "$TMP/a.csv") rows)" cmp -s "$TMP/a.csv" "$TMP/b.csv"
 check "101 states" [ "$(wc -l < "$TMP/a.csv")" = 102 ]
 "$LAUNCH" --from-log "$TMP/a/run.lcmlog" --method radau-iia-3 --out "$TMP/c" > /dev/null 2>&1
+rc=$?
+check "the rerun with another method ran (exit $rc)" [ $rc = 0 ]
 check "the rerun with another method says so" grep -q '"method":"radau-iia-3"' "$TMP/c/summary.json"
 "$BIN/shipsim-log" compare "$TMP/c/run.lcmlog" "$TMP/a/run.lcmlog" --signals roll --json > "$TMP/cmp.json"
-check "and differs from the original only a little (roll, $(cat "$TMP/cmp.json"))" \
-  grep -Eq '"percent":[0-9.]+(e-[0-9]+)?[,}]' "$TMP/cmp.json"
-check "not identically" bash -c "! grep -q '\"percent\":0[,}]' '$TMP/cmp.json'"
+# Radau IIA (order 5) against Merson (order 4) at h = 0.05 s over 10 s of the capsize scenario: the
+# difference is Merson's truncation error, measured 1.14e-4 % of the roll peak (deterministic; the
+# kernels' FMA or not moves it by rounding only). Bounds a factor 4 either side: a rerun of another
+# case, a changed step or a broken --method override is orders of magnitude off; 0 means the
+# method was not changed.
+roll=$(jq -r '.signals.roll.percent' "$TMP/cmp.json")
+check "and differs from the original only a little: 2.5e-5 < roll $roll % < 5e-4 %" \
+  awk -v d="$roll" 'BEGIN { exit !(d > 2.5e-5 && d < 5e-4) }'
+check "over the whole run (101 points to t = 10 s)" \
+  jq -e '.signals.roll.points == 101 and .signals.roll.t_last == 10' "$TMP/cmp.json"
 expect_error "--from-log with --scenario" "exclude each other" \
   "$LAUNCH" --from-log "$TMP/a/run.lcmlog" --scenario "$TMP/capsize.ini" --out "$TMP/d"
 expect_error "--from-log of no file" "no such log file" "$LAUNCH" --from-log "$TMP/none.lcmlog" --out "$TMP/d"

@@ -1,5 +1,8 @@
 # Killing the hull process mid-run: the integrator stops within 5 s with a message naming the silent
-# node, the launcher exits non-zero and leaves no process behind, and the log reads cleanly.
+# node, the launcher exits 1 (docs/USER_GUIDE.md: 1 on an error) and leaves no process behind, and
+# the log reads cleanly. A hung hull process (SIGSTOP: alive, silent) ends the run the same way
+# after run.node_timeout_s. The wave process only publishes the latched WAVE_FIELD: once the hull
+# has it, its death changes nothing, and the run completes bit-identical to one it lived through.
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/default.ini" "$TMP/long.ini"
 "$LAUNCH" --scenario "$TMP/long.ini" --set integrator.t_end=3600 --out "$TMP/run" \
@@ -19,7 +22,7 @@ wait $launcher
 rc=$?
 t1=$(date +%s.%N)
 elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
-check "the launcher exits non-zero (rc $rc)" [ "$rc" != 0 ]
+check "the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "the run stops within 5 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }'
 check "the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/stderr"
 sleep 0.2
@@ -29,4 +32,60 @@ check "the log reads cleanly" [ $? = 0 ]
 check "its last event is the error from hull_forces" \
   grep -q '"end":{"kind":2,"node":"hull_forces"' "$TMP/summary.json"
 check "the launcher still wrote summary.json" cmp -s "$TMP/summary.json" "$TMP/run/summary.json"
+
+find_node() {  # find_node EXE SCENARIO STDOUT: the pid once the launcher said it started everything
+  local pid=""
+  for _ in $(seq 1 100); do
+    pid=$(pgrep -f -- "$1 --config $2" || true)
+    [ -n "$pid" ] && grep -q "started" "$3" 2>/dev/null && break
+    sleep 0.1
+  done
+  echo "$pid"
+}
+
+# A hung hull process: stopped, not dead. The integrator must give up after run.node_timeout_s
+# (1 s here) and the launcher must still end it (a stopped process takes no SIGTERM).
+cp "$TMP/long.ini" "$TMP/hung.ini"
+"$LAUNCH" --scenario "$TMP/hung.ini" --set integrator.t_end=3600 --set run.node_timeout_s=1 \
+  --out "$TMP/hung" > "$TMP/hung.out" 2> "$TMP/hung.err" &
+launcher=$!
+hull=$(find_node shipsim-hull "$TMP/hung.ini" "$TMP/hung.out")
+sleep 1.0
+check "hung: the hull process was found" [ -n "$hull" ]
+kill -STOP $hull
+t0=$(date +%s.%N)
+wait $launcher
+rc=$?
+t1=$(date +%s.%N)
+elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+check "hung: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
+check "hung: the run stops within 1 + 3 s of the stop (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 4) }'
+check "hung: the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/hung.err"
+check "hung: its last event is the error from hull_forces" \
+  grep -q '"end":{"kind":2,"node":"hull_forces"' "$TMP/hung/summary.json"
+sleep 0.2
+check "hung: no process left behind, the stopped one included ($(leftover_processes | tr '\n' ' '))" \
+  [ -z "$(leftover_processes)" ]
+
+# The wave process dies 1 s into a 20 s run: the run completes (exit 0) with the trajectory of an
+# undisturbed run, bit for bit.
+cp "$TMP/long.ini" "$TMP/wave.ini"
+"$BIN/shipsim-run" --config "$TMP/wave.ini" --set integrator.t_end=20 --out "$TMP/wave-ref" > /dev/null
+"$LAUNCH" --scenario "$TMP/wave.ini" --set integrator.t_end=20 --out "$TMP/wave" \
+  > "$TMP/wave.out" 2> "$TMP/wave.err" &
+launcher=$!
+wave=$(find_node shipsim-wave "$TMP/wave.ini" "$TMP/wave.out")
+sleep 1.0
+check "wave: the wave process was found" [ -n "$wave" ]
+kill -KILL $wave
+wait $launcher
+rc=$?
+check "wave: the run completes, exit 0 (rc $rc: $(tail -n 1 "$TMP/wave.err"))" [ "$rc" = 0 ]
+check "wave: it reached t_end" grep -q '"end":{"kind":0,"node":"integrator","message":"reached t_end' "$TMP/wave/summary.json"
+"$BIN/shipsim-log" csv "$TMP/wave-ref/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/wave-a.csv"
+"$BIN/shipsim-log" csv "$TMP/wave/run.lcmlog" --channel SHIPSIM_STATE | awk -F, '!seen[$1]++' > "$TMP/wave-b.csv"
+check "wave: the trajectory is the undisturbed one (201 states)" \
+  bash -c "[ \$(wc -l < '$TMP/wave-a.csv') = 202 ] && cmp -s '$TMP/wave-a.csv' '$TMP/wave-b.csv'"
+sleep 0.2
+check "wave: no process left behind" [ -z "$(leftover_processes)" ]
 finish

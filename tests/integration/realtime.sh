@@ -20,10 +20,14 @@ check "x10: launcher exit 0 (was $rc; $(tail -n 2 "$TMP/rt10.err"))" [ "$rc" = 0
 check "x10: summary has the realtime block" [ "$(field "$S" '.realtime | type')" = object ]
 check "x10: factor 10 requested" [ "$(field "$S" '.realtime.factor')" = 10 ]
 check "x10: 100 intervals" [ "$(field "$S" '.realtime.intervals')" = 100 ]
-check "x10: fraction on time within [0, 1] ($(field "$S" '.realtime.fraction_on_time'))" \
-  holds '.realtime.fraction_on_time >= 0 and .realtime.fraction_on_time <= 1' "$S"
-check "x10: overruns and worst overrun present, >= 0" \
-  holds '.realtime.overruns >= 0 and .realtime.worst_overrun_s >= 0' "$S"
+# The three figures must tell one story: the fraction on time is the share of intervals without
+# an overrun, the worst overrun is zero exactly when there was none.
+check "x10: fraction on time = 1 - overruns / intervals ($(field "$S" '.realtime.fraction_on_time'), $(field "$S" '.realtime.overruns') overruns)" \
+  holds '(.realtime.fraction_on_time - (1 - .realtime.overruns / .realtime.intervals) | fabs) < 1e-9' "$S"
+check "x10: worst overrun > 0 exactly when an interval overran ($(field "$S" '.realtime.worst_overrun_s') s)" \
+  holds '(.realtime.overruns > 0) == (.realtime.worst_overrun_s > 0)' "$S"
+# (How many intervals are on time at 10x depends on the machine's load: 47 % to 100 % measured on
+# 2 shared cores, so it is reported, not bounded; the pacing bounds are the wall-time ones.)
 check "x10: paced: wall time $(field "$S" '.wall_s') s >= 0.95 x 10/10 s" holds '.wall_s >= 0.95' "$S"
 check "x10: reached t_end = 10 s" holds '.final_state.t == 10 and .end.node == "integrator"' "$S"
 check "x10: the autopilot answered (rudder commands in the log)" \
@@ -36,6 +40,12 @@ check "x10: pacing: the integrator ran no faster than 10x" \
 check "x10: every interval's lateness is in the log (late_s, overruns columns)" \
   bash -c "head -1 '$TMP/rt10.csv' | grep -q ',rudder_seq,realtime_factor,late_s,overruns,worst_overrun_s,' &&
            [ \$(tail -n +2 '$TMP/rt10.csv' | wc -l) = 100 ]"
+# The summary's counts are the log's: late intervals counted, the worst the largest late_s.
+check "x10: the summary's overruns and worst overrun are the log's late_s" bash -c "
+  awk -F, -v n_sum=$(field "$S" '.realtime.overruns') -v w_sum=$(field "$S" '.realtime.worst_overrun_s') '
+    NR == 1 { for (i = 1; i <= NF; i++) c[\$i] = i; next }
+    { if (\$c[\"late_s\"] > 0) n++; if (\$c[\"late_s\"] > w) w = \$c[\"late_s\"] }
+    END { d = w - w_sum; if (d < 0) d = -d; exit !(n == n_sum && d <= 1e-6 * (w_sum > 1 ? w_sum : 1)) }' '$TMP/rt10.csv'"
 "$BIN/shipsim-log" summary "$TMP/rt10/run.lcmlog" > "$TMP/rt10.txt"
 check "x10: the text summary has the real-time line" \
   grep -qE '^real time   factor 10 requested: 100 intervals, [0-9]+ overruns \([0-9.]+ % on time\), worst overrun' "$TMP/rt10.txt"
@@ -51,6 +61,10 @@ check "x5000: overruns > 0 ($(field "$S" '.realtime.overruns'))" holds '.realtim
 check "x5000: worst overrun > 0 ($(field "$S" '.realtime.worst_overrun_s') s)" holds '.realtime.worst_overrun_s > 0' "$S"
 check "x5000: fraction on time < 1 ($(field "$S" '.realtime.fraction_on_time'))" holds '.realtime.fraction_on_time < 1' "$S"
 check "x5000: the run completed at t_end = 5 s" holds '.final_state.t == 5' "$S"
+check "x5000: fraction on time = 1 - overruns / intervals" \
+  holds '(.realtime.fraction_on_time - (1 - .realtime.overruns / .realtime.intervals) | fabs) < 1e-9' "$S"
+# 20 us per interval cannot hold 8 LCM round trips of tens of us each: nearly every one is late.
+check "x5000: nearly every interval late (fraction on time <= 0.1)" holds '.realtime.fraction_on_time <= 0.1' "$S"
 "$BIN/shipsim-log" csv "$TMP/rt5000/run.lcmlog" --channel SHIPSIM_SOLVER_STATS > "$TMP/rt5000.csv"
 check "x5000: the per-interval late_s add up to the overrun count" bash -c "
   awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[\$i] = i; next }
