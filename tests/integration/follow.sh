@@ -1,5 +1,6 @@
 # shipsim-log follow: a live table of a launched run and of a log replayed by lcm-logplayer; it
-# ends with the run's final event, and gives up (exit 3) on a silent URL.
+# ends with the run's final event (exit 0; 1 when an error ended the run), and gives up (exit 3) on
+# a silent URL.
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/capsize.ini" "$TMP/capsize.ini"
 url="udpm://239.255.76.67:7701?ttl=0"
@@ -38,6 +39,22 @@ grep '^ *[0-9]' "$TMP/replay.txt" | cut -c1-70 | sort > "$TMP/replay.rows"
 # (rows the live follower lost may show up in the replay: compare the ones both have)
 check "every row both saw is the same" [ "$(comm -12 "$TMP/live.rows" "$TMP/replay.rows" | wc -l)" -ge $(( $(wc -l < "$TMP/live.rows") * 8 / 10 )) ]
 check "most rows replayed" [ $(( $(wc -l < "$TMP/replay.rows") * 10 )) -ge $(( $(wc -l < "$TMP/live.rows") * 8 )) ]
+
+# A run that ends with an error: follow returns 1 and prints the error event last. The autopilot
+# command exits at once, so the integrator names it silent after run.node_timeout_s.
+url3="udpm://239.255.76.67:7704?ttl=0"
+"$BIN/shipsim-log" follow --lcm-url "$url3" --every 10 --silence 30 > "$TMP/error.txt" 2> "$TMP/error.err" &
+follower=$!
+sleep 0.5
+"$LAUNCH" --scenario "$TMP/capsize.ini" --lcm-url "$url3" --set run.node_timeout_s=1 --autopilot "exit 0" \
+  --out "$TMP/error-run" > /dev/null 2> "$TMP/error-launch.err"
+check "the failing launch exits 1 (was $?)" [ $? = 1 ]
+timeout 10 tail --pid="$follower" -f /dev/null
+wait "$follower"
+rc=$?
+check "follow returned 1 for a run an error ended (was $rc: $(cat "$TMP/error.err"))" [ "$rc" = 1 ]
+check "its last line is the error event naming the autopilot" \
+  bash -c "tail -n 1 '$TMP/error.txt' | grep -q '^event t = .*autopilot: autopilot silent'"
 
 # Nobody talking: exit 3 after --silence.
 "$BIN/shipsim-log" follow --lcm-url "udpm://239.255.76.67:7703?ttl=0" --silence 1 > "$TMP/quiet.txt"

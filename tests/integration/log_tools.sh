@@ -34,6 +34,18 @@ check "gaps: lists the states 0..100" grep -qE '^SHIPSIM_STATE +[0-9]+ +0 +100 +
 check "gaps: force requests per client" grep -q '^SHIPSIM_FORCE_REQUEST#' "$TMP/gaps.txt"
 "$LOG" gaps "$TMP/lcm/run.lcmlog" --json > "$TMP/gaps.json"
 check "gaps --json" grep -q '^{"missing":0,"channels":{' "$TMP/gaps.json"
+# A log with a gap: the integrator skips every 7th SOLVER_STATS it would publish (the test-only
+# SHIPSIM_TEST_DROP; nothing re-sends statistics), 14 of its 100; gaps exits 3 and lists them.
+SHIPSIM_TEST_DROP=SHIPSIM_SOLVER_STATS:7 "$LAUNCH" --scenario "$TMP/default.ini" --set integrator.t_end=10 \
+  --out "$TMP/lossy" > /dev/null 2> "$TMP/lossy.err"
+check "lossy launch exit status 0 ($(tail -n 1 "$TMP/lossy.err"))" [ $? = 0 ]
+"$LOG" gaps "$TMP/lossy/run.lcmlog" > "$TMP/gaps-lossy.txt"
+check "gaps: exit status 3 when something is missing (docs/USER_GUIDE.md)" [ $? = 3 ]
+check "gaps: the 14 missing statistics, total 14" bash -c \
+  "grep -qE '^SHIPSIM_SOLVER_STATS +86 +[0-9]+ +[0-9]+ +14 +0 ' '$TMP/gaps-lossy.txt' && grep -qx 'total missing: 14' '$TMP/gaps-lossy.txt'"
+check "gaps: the other channels complete" grep -qE '^SHIPSIM_STATE +[0-9]+ +0 +100 +0 ' "$TMP/gaps-lossy.txt"
+"$LOG" gaps "$TMP/lossy/run.lcmlog" --json > "$TMP/gaps-lossy.json"
+check "gaps --json: exit status 3, missing 14" bash -c "[ $? = 3 ] && jq -e '.missing == 14' '$TMP/gaps-lossy.json' > /dev/null"
 
 # compare
 "$LOG" compare "$TMP/rerun/run.lcmlog" "$TMP/lcm/run.lcmlog" --json > "$TMP/same.json"

@@ -1,16 +1,20 @@
 // The log library (logger/): the paper's Table 1 measure against hand-computed values, sequence
 // gaps and repeats on a log written here, states read once per seq, the CSV of the rudder commands
-// and the summary's record of who answered them.
+// and the summary's record of who answered them; the summary of a real-time capsize and of a
+// lock-step error, figure by figure; a truncated log and the exact CSV of states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include <unistd.h>
 
+#include <shipsim/event_t.hpp>
 #include <shipsim/force_request_t.hpp>
 #include <shipsim/rudder_cmd_t.hpp>
+#include <shipsim/solver_stats_t.hpp>
 
 #include "shipsim/compare.hpp"
 #include "shipsim/config.hpp"
@@ -147,5 +151,157 @@ TEST(LogReader, GapsRepeatsSignalsAndAutopilot) {
   EXPECT_EQ(csv.str(),
             "seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot\n"
             "0,0,0.10000000000000001,0,\"lua \"\"example\"\", pd\"\n");
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+namespace {
+solver_stats_t stats(std::int64_t seq, std::int64_t rudder_seq, double wall, std::int64_t calls,
+                     double factor, std::int64_t overruns, double worst) {
+  solver_stats_t s{};
+  s.seq = seq;
+  s.method = "rk4";
+  s.rudder_seq = rudder_seq;
+  s.wall_total_s = wall;
+  s.force_calls = calls;
+  s.realtime_factor = factor;
+  s.overruns = overruns;
+  s.worst_overrun_s = worst;
+  s.last_switch_test = "";
+  return s;
+}
+event_t event(std::int64_t seq, std::int8_t kind, bool ends, double t, const std::string& node,
+              const std::string& message) {
+  event_t e{};
+  e.seq = seq;
+  e.kind = kind;
+  e.ends_run = ends ? 1 : 0;
+  e.t_s = t;
+  e.node = node;
+  e.message = message;
+  return e;
+}
+}  // namespace
+
+// The summary of a capsize in real-time mode, every figure against the numbers written: the final
+// state is the highest seq (a re-sent one not counted twice as final), the largest |roll| over all
+// states, the capsize time from the CAPSIZE event, wall time and force calls from the last
+// statistics, the real-time block from their cumulative counters, messages of no shipsim type and
+// messages of a known type that fail to decode counted apart.
+TEST(LogReader, SummaryOfACapsizeInRealTime) {
+  const std::string path = temp_log("summary.lcmlog");
+  {
+    LogWriter w(path);
+    const double roll[] = {0.1, -0.5, 0.3, 1.3};
+    for (int i = 0; i < 4; ++i) w.write("SHIPSIM_STATE", encode(state(i, 0.1 * i, roll[i])));
+    w.write("SHIPSIM_STATE", encode(state(2, 0.2, 0.3)));  // re-sent, after a later one
+    // Command ages 0, 1, 1, 2 intervals; 2 overruns by the end, the worst 0.04 s.
+    w.write("SHIPSIM_SOLVER_STATS", encode(stats(0, 0, 0.1, 4, 10, 0, 0)));
+    w.write("SHIPSIM_SOLVER_STATS", encode(stats(1, 0, 0.2, 8, 10, 1, 0.04)));
+    w.write("SHIPSIM_SOLVER_STATS", encode(stats(2, 1, 0.3, 12, 10, 1, 0.04)));
+    w.write("SHIPSIM_SOLVER_STATS", encode(stats(3, 1, 0.5, 16, 10, 2, 0.04)));
+    w.write("SHIPSIM_EVENT", encode(event(0, event_t::STIFFNESS, false, 0.1, "integrator", "switch")));
+    w.write("SHIPSIM_EVENT", encode(event(1, event_t::CAPSIZE, true, 0.3, "integrator", "capsized")));
+    w.write("OTHER", {0, 0, 0, 0, 0, 0, 0, 1, 2, 3});                 // no shipsim fingerprint
+    std::vector<std::uint8_t> cut = encode(state(9, 0.9, 0));
+    cut.resize(cut.size() - 8);                                        // a state cut short
+    w.write("SHIPSIM_STATE", cut);
+  }
+  const Summary s = summarize(path);
+  ASSERT_TRUE(s.final_state.has_value());
+  EXPECT_EQ(s.final_state->seq, 3);
+  EXPECT_EQ(s.states, 5);
+  EXPECT_NEAR(s.max_abs_roll_deg, rad2deg(1.3), 1e-12);
+  EXPECT_TRUE(s.capsized);
+  ASSERT_TRUE(s.capsize_time_s.has_value());
+  EXPECT_EQ(*s.capsize_time_s, 0.3);
+  ASSERT_TRUE(s.final_event.has_value());
+  EXPECT_EQ(s.final_event->message, "capsized");
+  EXPECT_EQ(s.wall_s, 0.5);
+  EXPECT_EQ(s.force_round_trips, 16);
+  EXPECT_NEAR(s.realtime_factor, 0.3 / 0.5, 1e-15);
+  ASSERT_TRUE(s.realtime.has_value());
+  EXPECT_EQ(s.realtime->factor, 10);
+  EXPECT_EQ(s.realtime->intervals, 4);
+  EXPECT_EQ(s.realtime->overruns, 2);
+  EXPECT_EQ(s.realtime->fraction_on_time, 0.5);
+  EXPECT_EQ(s.realtime->worst_overrun_s, 0.04);
+  EXPECT_EQ(s.realtime->mean_command_age, 1.0);
+  EXPECT_EQ(s.unknown_messages, 1);
+  EXPECT_EQ(s.bad_messages, 1);
+  EXPECT_EQ(s.messages.at("SHIPSIM_STATE"), 6);
+  EXPECT_EQ(s.seq_gaps.at("SHIPSIM_STATE"), 0);
+  EXPECT_EQ(s.seq_gaps.at("SHIPSIM_SOLVER_STATS"), 0);
+  std::ostringstream json;
+  write_json(s, json);
+  for (const char* key : {"\"capsized\":true", "\"force_round_trips\":16", "\"unknown_messages\":1",
+                          "\"bad_messages\":1", "\"overruns\":2", "\"fraction_on_time\":0.5"}) {
+    EXPECT_NE(json.str().find(key), std::string::npos) << key << " in " << json.str();
+  }
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// Lock-step: no real-time block; an error event is the final one and is no capsize.
+TEST(LogReader, LockStepRunEndedByAnError) {
+  const std::string path = temp_log("error.lcmlog");
+  {
+    LogWriter w(path);
+    w.write("SHIPSIM_STATE", encode(state(0, 0, 0)));
+    w.write("SHIPSIM_SOLVER_STATS", encode(stats(0, 0, 0.1, 4, 0, 0, 0)));
+    w.write("SHIPSIM_EVENT", encode(event(0, event_t::ERROR, true, 0.1, "hull_forces", "silent")));
+  }
+  const Summary s = summarize(path);
+  EXPECT_FALSE(s.realtime.has_value());
+  EXPECT_FALSE(s.capsized);
+  EXPECT_FALSE(s.capsize_time_s.has_value());
+  ASSERT_TRUE(s.final_event.has_value());
+  EXPECT_EQ(static_cast<int>(s.final_event->kind), static_cast<int>(event_t::ERROR));
+  EXPECT_EQ(s.final_event->node, "hull_forces");
+  std::ostringstream text;
+  write_text(s, text);
+  EXPECT_EQ(text.str().find("\nreal time "), std::string::npos) << text.str();  // no real-time line
+  EXPECT_NE(text.str().find("hull_forces"), std::string::npos) << text.str();
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// A log cut mid-event (a killed logger) reads up to its last complete event; the CSV of states
+// prints 17 significant digits, so every double reads back exactly.
+TEST(LogReader, TruncatedTailAndExactCsv) {
+  const std::string path = temp_log("cut.lcmlog");
+  const double roll = 0.1 + 1e-16 * 3;  // not a short decimal
+  {
+    LogWriter w(path);
+    for (int i = 0; i < 5; ++i) w.write("SHIPSIM_STATE", encode(state(i, 0.1 * i, roll * i)));
+  }
+  const auto full = std::filesystem::file_size(path);
+  std::filesystem::resize_file(path, full - 10);
+  int events = 0;
+  for_each_event(path, [&](const RawEvent&) { ++events; });
+  EXPECT_EQ(events, 4);
+  std::ostringstream csv;
+  write_csv(path, "SHIPSIM_STATE", csv);
+  std::istringstream in(csv.str());
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("seq,t_s,", 0), 0u) << header;
+  // the column of roll: phi_rad
+  std::vector<std::string> names;
+  {
+    std::stringstream h(header);
+    std::string n;
+    while (std::getline(h, n, ',')) names.push_back(n);
+  }
+  const auto col = std::find(names.begin(), names.end(), "phi_rad") - names.begin();
+  ASSERT_LT(static_cast<std::size_t>(col), names.size()) << header;
+  int rows = 0;
+  while (std::getline(in, row)) {
+    std::stringstream r(row);
+    std::string cell;
+    for (std::ptrdiff_t i = 0; i <= col; ++i) std::getline(r, cell, ',');
+    EXPECT_EQ(std::stod(cell), roll * rows) << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_THROW(write_csv(path, "SHIPSIM_NOPE", csv), std::invalid_argument);
+  EXPECT_THROW(summarize(temp_log("missing.lcmlog")), std::runtime_error);
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
