@@ -145,8 +145,13 @@ TEST(Pid, AntiWindupLimitsTheOvershootOfASaturatedTurn) {
   // (These gains overshoot a 1 deg step by 22 % without saturation: the plain PID's own overshoot.)
   EXPECT_GT(off, 30.0);
   EXPECT_GT(off, 3 * std::max(cond, back));
-  EXPECT_LT(cond, 12.0);
-  EXPECT_LT(back, 12.0);
+  // Deterministic (the Nomoto model above, stepped at a fixed interval): measured conditional
+  // 8.62, back-calculation 0.84 deg; the bounds leave room for rounding and a change of the
+  // law's discretisation only. Without anti-windup it is 36 deg.
+  EXPECT_GT(cond, 8.0);
+  EXPECT_LT(cond, 9.2);
+  EXPECT_GT(back, 0.5);
+  EXPECT_LT(back, 1.2);
 }
 
 TEST(ZigZag, SwitchesOnAScriptedHeadingHistory) {
@@ -326,6 +331,24 @@ TEST(ZigZagShip, Imo10And20ManoeuvresInProcess) {
   EXPECT_NEAR(b.max_rudder_deg, 20.0, 1e-6);
   // The larger manoeuvre overshoots more, in degrees.
   EXPECT_GT(b.overshoots_deg[0], a.overshoots_deg[0]);
+  // The measured overshoots: 10/10 first 4.06 deg, then 5.24-5.28; 20/20 first 10.10, then
+  // 10.69-11.14. Their spread, measured by changing what should not matter: half the step
+  // (h = 0.025 s) or higham-hall instead of rk4 change nothing in the third decimal, a finer mesh
+  // (61 stations) 0.005 deg, except the last 10/10 overshoot, cut by t_end (0.09 deg); the bounds
+  // sit about 0.1 deg outside (0.2 deg for the last ones).
+  EXPECT_NEAR(a.overshoots_deg[0], 4.06, 0.1);
+  for (std::size_t i = 1; i < a.overshoots_deg.size(); ++i) EXPECT_NEAR(a.overshoots_deg[i], 5.26, 0.2) << i;
+  EXPECT_NEAR(b.overshoots_deg[0], 10.10, 0.1);
+  for (std::size_t i = 1; i < b.overshoots_deg.size(); ++i) EXPECT_NEAR(b.overshoots_deg[i], 10.9, 0.4) << i;
+  // IMO MSC.137(76), 5.4.2: 10/10 first overshoot at most 5 + (L/V)/2 deg for 10 s <= L/V < 30 s
+  // (L/V = 34.5 m / 3 m/s = 11.5 s: 10.75 deg), the second at most 15 deg more; 20/20 first at
+  // most 25 deg. This ship meets them with a margin.
+  const double l_over_v = 34.5 / 3.0;
+  ASSERT_GE(l_over_v, 10.0);
+  ASSERT_LT(l_over_v, 30.0);
+  EXPECT_LE(a.overshoots_deg[0], 5 + l_over_v / 2);
+  EXPECT_LE(a.overshoots_deg[1], 5 + l_over_v / 2 + 15);
+  EXPECT_LE(b.overshoots_deg[0], 25.0);
   std::printf("zigzag 10/10: %d reversals, overshoots", a.reversals);
   for (double o : a.overshoots_deg) std::printf(" %.2f", o);
   std::printf(" deg\nzigzag 20/20: %d reversals, overshoots", b.reversals);

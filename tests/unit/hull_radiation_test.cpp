@@ -323,10 +323,11 @@ TEST(StripRadiation, DefaultShipUsesStripDampingUnlessARatioIsSet) {
               sr.b44 / (2 * std::sqrt(M44 * c44)), ikeda_wave);
   EXPECT_GT(sr.b44, 0.0);
   EXPECT_GT(sr.b22, 0.0);
-  EXPECT_GT(z33, 0.05);
-  EXPECT_LT(z33, 0.5);
-  EXPECT_GT(z55, 0.05);
-  EXPECT_LT(z55, 0.5);
+  // Measured zeta33 0.19109, zeta55 0.19843; over the hull discretisation (61 or 81 stations, 24
+  // or 32 points per side) 0.19106-0.19109 and 0.19835-0.19843. The bounds sit just outside
+  // (+-0.001, 0.5 %).
+  EXPECT_NEAR(z33, 0.1911, 0.001);
+  EXPECT_NEAR(z55, 0.1984, 0.001);
   EXPECT_NEAR(r.heave_damping(), 2 * 0.2 * std::sqrt(M33 * c33), 1e-9 * r.heave_damping());
   EXPECT_NEAR(r.pitch_damping(), 2 * 0.2 * std::sqrt(M55 * c55), 1e-9 * r.pitch_damping());
   HullModel set(Config::load(kDefault, {"ship.pitch_damping_ratio=0.1"}));

@@ -112,8 +112,10 @@ TEST(RollDamping, DefaultShipIsAFewPerCentOfCritical) {
   const double zeta = beq / (2 * std::sqrt(M44 * c44));
   std::printf("A-2 fishing vessel, Ikeda at 10 deg, 3 m/s: zeta = %.4f (B^44 = %.5f)\n", zeta,
               m.ikeda().total);
-  EXPECT_GT(zeta, 0.01);
-  EXPECT_LT(zeta, 0.10);
+  // Measured 0.04288; its spread over the hull discretisation (61 or 81 stations, 24 or 32 points
+  // per side) is 0.04288-0.04290. The bound sits just outside (+-0.0003, 0.7 %); one of Ikeda's
+  // components lost or doubled moves it by far more.
+  EXPECT_NEAR(zeta, 0.0429, 0.0003);
 }
 
 TEST(RollDamping, CoefficientsKeepTheirMeaning) {

@@ -345,8 +345,9 @@ TEST(Cvode, CallbackExceptionPropagates) {
 
 TEST(Arkode, DormandPrinceReturnsToTheStartOfTheArenstorfOrbit) {
   // One period of the orbit: y(T) = y(0). The error is measured in tolerance units; the orbit's
-  // close lunar passages amplify local errors (a global error of about 100 local tolerances at
-  // 1e-10), and it must shrink with the tolerance.
+  // close lunar passages amplify local errors: measured 4.7e3, 2.05e4 and 2.13e4 tolerances at
+  // 1e-8, 1e-10 and 1e-12 (deterministic; ARKODE's own arithmetic), bound 3e4 just outside. It must
+  // shrink with the tolerance (measured 23x and 96x per step of 100).
   auto p = problem("arenstorf");
   const Vec y0 = p->initial_state();
   double previous = 1e300;
@@ -357,7 +358,7 @@ TEST(Arkode, DormandPrinceReturnsToTheStartOfTheArenstorfOrbit) {
                 "%lld rejected\n",
                 tol, e, e / tol, static_cast<long long>(r.stats.steps),
                 static_cast<long long>(r.stats.rejected_steps));
-    EXPECT_LT(e, 1e5 * tol) << tol;
+    EXPECT_LT(e, 3e4 * tol) << tol;
     EXPECT_LT(e, previous / 10) << tol;
     previous = e;
   }
@@ -487,9 +488,10 @@ TEST(Arkode, FixedStepLandsOnTheGrid) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Our stiff methods against the same references, adaptive (integrators.md 5), with the bound of
-// CVODE's test above: 100 tolerance units (measured 0.01-1.9). Tighter tolerance must take more
-// steps. (A proportionality bound on the errors is not asserted here: kaps-rentrop is 0.06 units
+// Our stiff methods against the same references, adaptive (integrators.md 5). Measured over the 18
+// runs (3 methods x 3 problems x 2 tolerances): 0.00-1.85 tolerance units (kaps-rentrop on vdpol
+// at 1e-7 the largest); the bound, 4 units, sits about 2x outside, where CVODE itself (above) is
+// at 3.5-41 units. Tighter tolerance must take more steps. (A proportionality bound on the errors is not asserted here: kaps-rentrop is 0.06 units
 // at 1e-5 on vdpol by cancellation, so the 1e-7 run, at 1.85 units, is only 3x better.)
 TEST(OurStiffMethods, ReachTheTestSetReferences) {
   for (const char* method : {"radau-iia-3", "sdirk4", "kaps-rentrop"}) {
@@ -505,7 +507,7 @@ TEST(OurStiffMethods, ReachTheTestSetReferences) {
         std::printf("%s on %s at rtol %.0e: %.2f tolerance units, %lld steps, %lld f-evals\n",
                     method, name, rtol, e, static_cast<long long>(r.stats.steps),
                     static_cast<long long>(r.stats.f_evals));
-        EXPECT_LT(e, 100.0) << method << " on " << name << " at rtol " << rtol;
+        EXPECT_LT(e, 4.0) << method << " on " << name << " at rtol " << rtol;
         EXPECT_GT(r.stats.steps, 2 * previous_steps) << method << " on " << name;
         previous_steps = r.stats.steps;
       }
