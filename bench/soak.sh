@@ -113,7 +113,7 @@ h=$(awk -F= '/^h *=/ { gsub(/[ #].*/, "", $2); print $2 }' "$scenario" | tr -d '
 window=$(awk -F, -v w="$warmup" 'NR > 1 && $1 >= w { if (!s) s = $1; e = $1 } END { print e - s }' "$rss_csv")
 kilosteps=$(awk -v t="${sim_t:-0}" -v h="${h:-0.05}" -v win="$window" -v wall="${wall:-1}" \
   'BEGIN { printf "%.1f", t / h * (win < wall ? win / wall : 1) / 1000 }')
-per_kilostep=$(awk -v g="$max_growth" -v k="$kilosteps" 'BEGIN { printf "%.3f", k > 0 ? g / k : 1e9 }')
+per_kilostep=$(awk -v g="$max_growth" -v k="$kilosteps" 'BEGIN { printf "%.3f", (k > 0 ? g / k : 1e9) }')
 leak_kb=$(awk -v k="$kilosteps" 'BEGIN { printf "%.0f", k }')  # what 1 kB per 1000 steps would add
 verdict="met"
 awk -v r="$per_kilostep" 'BEGIN { exit !(r < 1) }' || verdict="NOT met"
