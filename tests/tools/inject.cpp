@@ -35,6 +35,8 @@
 #include <shipsim/ship_state_t.hpp>
 #include <shipsim/wave_field_t.hpp>
 
+#include "wire_check.hpp"
+
 namespace {
 
 using Bytes = std::vector<std::uint8_t>;
@@ -142,7 +144,10 @@ struct Hooks {
     ++(*sent)[ch];
   }
   void on_state(const lcm::ReceiveBuffer* rb, const std::string&) {
-    ship_state_t s;
+    ship_state_t s{};
+    // The wire check first, as every node does: this process hears its own garbage too, and
+    // lcm-gen's decoder trusts a forged length (a crash here ended the garbage test, rc 139).
+    if (shipsim::wire::check<ship_state_t>(rb->data, rb->data_size) != shipsim::wire::Verdict::kOk) return;
     if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return;
     bool finite = std::isfinite(s.t_s) && std::isfinite(s.rudder_rad);
     for (int i = 0; i < 6; ++i) finite = finite && std::isfinite(s.eta[i]) && std::isfinite(s.nu[i]);
@@ -157,8 +162,9 @@ struct Hooks {
     pub(kState, encode(bad));
   }
   void on_request(const lcm::ReceiveBuffer* rb, const std::string&) {
-    force_request_t r;
+    force_request_t r{};
     if (!spoofing || requests_spoofed >= spoof) return;
+    if (shipsim::wire::check<force_request_t>(rb->data, rb->data_size) != shipsim::wire::Verdict::kOk) return;
     if (r.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || r.client_id == me) return;
     if (r.num_states < 1 || r.num_states > 64) return;
     bool finite = true;
