@@ -8,3 +8,13 @@ target_include_directories(shipsim_logger PRIVATE ${PROJECT_SOURCE_DIR}/common/l
 # follow.cpp listens to a live network, so it goes into the tool, not the library.
 add_executable(shipsim-log main.cpp follow.cpp)
 target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_lcm shipsim_warnings)
+
+# shipsim_recorder: the writer thread of shipsim-record (LCM's event-log API, no network).
+add_library(shipsim_recorder recorder.cpp)
+target_include_directories(shipsim_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(shipsim_recorder PUBLIC LCM::lcm Threads::Threads PRIVATE shipsim_warnings)
+
+# shipsim-record: the launcher's loss-free recorder (lcm-logger stays selectable).
+add_executable(shipsim-record record_main.cpp)
+target_link_libraries(shipsim-record PRIVATE shipsim_recorder shipsim_lcm Boost::program_options shipsim_warnings)

@@ -51,6 +51,8 @@ function(shipsim_net_test name script)
     TIMEOUT 300 RUN_SERIAL TRUE)
 endfunction()
 shipsim_net_test(launch_default launch_default.sh)
+# Three launches beside a CPU hog and a disk writer lose no message (issue 14).
+shipsim_net_test(loaded_loss loaded_loss.sh)
 shipsim_net_test(run_matches_launch run_matches_launch.sh)
 shipsim_net_test(concurrent_launches concurrent_launches.sh)
 shipsim_net_test(hull_killed hull_killed.sh)
