@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Transport benchmark: the bare LCM round trip (shipsim-lcm-rtt) beside the default scenario run
-# through the process network (shipsim-launch) and in one process (shipsim-run), medians of
-# several runs measured in the same session. Writes docs/results/transport.md.
-#   bench/transport_bench.sh [REPEATS]      (root: runs in a private network namespace)
+# Transport benchmark (issue 14): in one session, medians of REPEATS runs each,
+#  - the bare LCM round trip (shipsim-lcm-rtt) of the force messages' size and of 200/2000/20000 B;
+#  - the capsize scenario through the process network (shipsim-launch) and in one process
+#    (shipsim-run) for merson (h = 0.01 s), rk4 and radau-iia-3 (the scenario's h): wall time per
+#    force round trip, its ratio to the bare round trip, and the real-time factor.
+# Writes docs/results/transport.md.
+#   bench/transport_bench.sh [REPEATS]      (default 5; root: runs in a private network namespace)
 set -u
 if [ -z "${SHIPSIM_IN_NETNS:-}" ]; then
   exec unshare -n env SHIPSIM_IN_NETNS=1 bash "$0" "$@"
@@ -12,43 +15,84 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bin=${SHIPSIM_BIN_DIR:-$root/build/bin}
 export SHIPSIM_BIN_DIR="$bin"
 repeats=${1:-5}
+scenario="$root/scenarios/capsize.ini"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 num() { grep -o "\"$1\":[-0-9.e+]*" "$2" | head -n 1 | cut -d: -f2; }
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# The payload size of the first event on CHANNEL in an .lcmlog (LCM event-log format: magic,
+# eventnum, timestamp, channel length, data length, all big-endian, then channel and data).
+event_size() {  # event_size LOG CHANNEL
+  head -c 1000000 "$1" | od -An -v -tu1 | tr -s ' ' '\n' | grep -v '^$' | awk -v want="$2" '
+    { b[n++] = $1 }
+    END {
+      i = 0
+      while (i + 28 <= n) {
+        cl = ((b[i+20] * 256 + b[i+21]) * 256 + b[i+22]) * 256 + b[i+23]
+        dl = ((b[i+24] * 256 + b[i+25]) * 256 + b[i+26]) * 256 + b[i+27]
+        ch = ""
+        for (k = 0; k < cl; k++) ch = ch sprintf("%c", b[i + 28 + k])
+        if (ch == want) { print dl; exit }
+        i += 28 + cl + dl
+      }
+    }'
+}
+
+methods=(merson rk4 radau-iia-3)
+method_sets() {  # the --set arguments of one method
+  case "$1" in
+    merson) echo "--method merson --set integrator.h=0.01" ;;
+    *) echo "--method $1" ;;
+  esac
+}
+
+# Network and in-process runs, interleaved so that both see the same machine load.
+for m in "${methods[@]}"; do
+  : > "$tmp/$m.net_us"; : > "$tmp/$m.run_us"; : > "$tmp/$m.net_rt"; : > "$tmp/$m.run_rt"
+  for i in $(seq 1 "$repeats"); do
+    # shellcheck disable=SC2046
+    "$root/scripts/shipsim-launch" --scenario "$scenario" $(method_sets "$m") --out "$tmp/$m.launch$i" \
+      > /dev/null 2>&1
+    # shellcheck disable=SC2046
+    "$bin/shipsim-run" --config "$scenario" $(method_sets "$m") --out "$tmp/$m.run$i" > /dev/null
+    for k in launch run; do
+      s="$tmp/$m.$k$i/summary.json"
+      w=$(num wall_s "$s"); c=$(num force_round_trips "$s")
+      t=$(grep -o '"final_state":{"t":[0-9.e+-]*' "$s" | cut -d: -f3)
+      col=$([ $k = launch ] && echo net || echo run)
+      awk -v w="$w" -v c="$c" 'BEGIN { print 1e6 * w / c }' >> "$tmp/$m.${col}_us"
+      awk -v w="$w" -v t="$t" 'BEGIN { print t / w }' >> "$tmp/$m.${col}_rt"
+      echo "$c" > "$tmp/$m.${col}_calls"
+    done
+  done
+done
+
+# The force messages' size, from a log of the network run: the round trip carries a request one way
+# and a reply the other; the bare round trip is timed at their mean size.
+req=$(event_size "$tmp/merson.launch1/run.lcmlog" SHIPSIM_FORCE_REQUEST)
+rep=$(event_size "$tmp/merson.launch1/run.lcmlog" SHIPSIM_FORCE_REPLY)
+force_size=$(( (req + rep + 1) / 2 ))
+[ "$force_size" -lt 8 ] && force_size=8
 
 rtt_rows=""
-for size in 200 2000 20000; do
+for size in "$force_size" 200 2000 20000; do
   : > "$tmp/med"; : > "$tmp/p99"
   for _ in $(seq 1 "$repeats"); do
     "$bin/shipsim-lcm-rtt" --size "$size" --count 2000 --json > "$tmp/rtt.json"
     num median_us "$tmp/rtt.json" >> "$tmp/med"
     num p99_us "$tmp/rtt.json" >> "$tmp/p99"
   done
-  rtt_rows+=$(awk -v s="$size" -v m="$(median < "$tmp/med")" -v p="$(median < "$tmp/p99")" \
-    'BEGIN { printf "| %d | %.1f | %.1f |", s, m, p }')$'\n'
-  [ "$size" = 200 ] && rtt200=$(median < "$tmp/med")
+  label=$size
+  [ "$size" = "$force_size" ] && { label="$size (force messages)"; rtt_force=$(median < "$tmp/med"); }
+  rtt_rows+=$(awk -v s="$label" -v m="$(median < "$tmp/med")" -v p="$(median < "$tmp/p99")" \
+    'BEGIN { printf "| %s | %.1f | %.1f |", s, m, p }')$'\n'
 done
-
-: > "$tmp/launch_wall"; : > "$tmp/launch_total"; : > "$tmp/run_wall"
-for i in $(seq 1 "$repeats"); do
-  t0=$(date +%s.%N)
-  "$root/scripts/shipsim-launch" --out "$tmp/launch$i" > /dev/null 2>&1
-  t1=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }' >> "$tmp/launch_total"
-  num wall_s "$tmp/launch$i/summary.json" >> "$tmp/launch_wall"
-  "$bin/shipsim-run" --config "$root/scenarios/default.ini" --out "$tmp/run$i" > /dev/null
-  num wall_s "$tmp/run$i/summary.json" >> "$tmp/run_wall"
-done
-calls=$(num force_round_trips "$tmp/launch1/summary.json")
-simulated=$(grep -o '"final_state":{"t":[0-9.]*' "$tmp/launch1/summary.json" | cut -d: -f3)
-lw=$(median < "$tmp/launch_wall"); lt=$(median < "$tmp/launch_total"); rw=$(median < "$tmp/run_wall")
 
 out="$root/docs/results/transport.md"
 mkdir -p "$(dirname "$out")"
 {
-  echo "# Transport: LCM round trip and the default scenario"
+  echo "# Transport: LCM round trip and the capsize scenario"
   echo
   echo "Generated by \`bench/transport_bench.sh $repeats\` on $(date -u +%Y-%m-%d), $(nproc) CPUs"
   echo "($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), in a private network namespace (loopback)."
@@ -57,25 +101,26 @@ mkdir -p "$(dirname "$out")"
   echo
   echo "## Bare LCM round trip (\`shipsim-lcm-rtt --count 2000\`, ping and pong processes)"
   echo
+  echo "The force messages are $req B (request) and $rep B (reply); the first row is timed at their mean."
+  echo
   echo "| message size [B] | median [µs] | p99 [µs] |"
   echo "|---|---|---|"
   printf '%s' "$rtt_rows"
   echo
-  echo "## Default scenario (\`scenarios/default.ini\`: $simulated s simulated, rk4, h = 0.05 s)"
+  echo "## Capsize scenario (\`scenarios/capsize.ini\`), per force round trip"
   echo
-  echo "| | process network (\`shipsim-launch\`) | one process (\`shipsim-run\`) |"
-  echo "|---|---|---|"
-  awk -v lw="$lw" -v rw="$rw" 'BEGIN {
-    printf "| integration wall time [s] (first state to last) | %.3f | %.3f |\n", lw, rw }'
-  awk -v lt="$lt" 'BEGIN { printf "| launcher wall time incl. start-up and shutdown [s] | %.3f | |\n", lt }'
-  echo "| force round trips (batched calls) | $calls | $calls |"
-  awk -v lw="$lw" -v rw="$rw" -v c="$calls" -v r="$rtt200" 'BEGIN {
-    printf "| wall time per force call [µs] | %.1f | %.1f |\n", 1e6 * lw / c, 1e6 * rw / c
-    printf "| transport overhead per call (network minus in-process) [µs] | %.1f | |\n", 1e6 * (lw - rw) / c
-    printf "| bare LCM round trip, 200 B, for comparison [µs] | %.1f | |\n", r
-    printf "| slowdown, network / one process | %.2f | 1 |\n", lw / rw
-  }'
-  awk -v lw="$lw" -v rw="$rw" -v s="$simulated" 'BEGIN {
-    printf "| real-time factor | %.1f | %.1f |\n", s / lw, s / rw }'
+  echo "Wall time of the integration (first state to last) divided by the run's force round trips"
+  echo "(batched calls); merson at h = 0.01 s, the others at the scenario's h."
+  echo
+  echo "| method | force round trips (network / one process) | network [µs] | network / bare round trip | one process [µs] | network / one process | real-time factor, network | real-time factor, one process |"
+  echo "|---|---|---|---|---|---|---|---|"
+  for m in "${methods[@]}"; do
+    awk -v m="$m" -v cn="$(cat "$tmp/$m.net_calls")" -v cr="$(cat "$tmp/$m.run_calls")" \
+      -v n="$(median < "$tmp/$m.net_us")" -v r="$(median < "$tmp/$m.run_us")" -v b="$rtt_force" \
+      -v rn="$(median < "$tmp/$m.net_rt")" -v rr="$(median < "$tmp/$m.run_rt")" 'BEGIN {
+      printf "| %s | %d / %d | %.1f | %.2f | %.2f | %.1f | %.1f | %.1f |\n", m, cn, cr, n, n / b, r, n / r, rn, rr }'
+  done
+  echo
+  echo "Goals (issue 14): network / bare round trip <= 1.2; one process >= 500x real time for merson."
 } > "$out"
 cat "$out"
