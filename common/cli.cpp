@@ -20,6 +20,8 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
        "override a scenario key: --set section.key=value (repeatable)")
       ("lcm-url", po::value<std::string>(&cl.lcm_url),
        "LCM URL (default: $SHIPSIM_LCM_URL, then $LCM_DEFAULT_URL)")
+      ("force-lcm-url", po::value<std::string>(&cl.force_lcm_url),
+       "LCM URL of the force bus (default: $SHIPSIM_FORCE_LCM_URL, then the main URL's port + 1)")
       ("check", "validate the configuration, print nothing and exit");
   po::options_description all;
   all.add(common).add(extra);
@@ -43,6 +45,10 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
   if (cl.lcm_url.empty()) {
     if (const char* u = std::getenv("SHIPSIM_LCM_URL")) cl.lcm_url = u;
   }
+  if (cl.force_lcm_url.empty()) {
+    if (const char* u = std::getenv("SHIPSIM_FORCE_LCM_URL"); u && *u) cl.force_lcm_url = u;
+    else cl.force_lcm_url = force_bus_url(cl.lcm_url);
+  }
   cl.check_only = cl.vm.count("check") > 0;
   if (needs_config) {
     try {
@@ -53,6 +59,23 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
     }
   }
   return cl;
+}
+
+std::string force_bus_url(const std::string& main_url) {
+  const std::string scheme = "udpm://";
+  if (main_url.rfind(scheme, 0) != 0) return main_url;
+  const auto end = main_url.find('?', scheme.size());
+  const std::string host_port = main_url.substr(scheme.size(), end - scheme.size());
+  const auto colon = host_port.rfind(':');
+  if (colon == std::string::npos || colon + 1 >= host_port.size()) return main_url;
+  const std::string port_text = host_port.substr(colon + 1);
+  if (port_text.find_first_not_of("0123456789") != std::string::npos || port_text.size() > 5) {
+    return main_url;
+  }
+  const long port = std::stol(port_text);
+  if (port < 1 || port >= 65535) return main_url;
+  return scheme + host_port.substr(0, colon + 1) + std::to_string(port + 1) +
+         (end == std::string::npos ? "" : main_url.substr(end));
 }
 
 int guarded_main(const std::string& program, const std::function<int()>& body) {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include <lcm/lcm-cpp.hpp>
@@ -27,16 +29,53 @@ std::int64_t fingerprint(const void* data, std::size_t size) {
   return static_cast<std::int64_t>(v);
 }
 
+std::vector<std::string> run_logs(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) {
+    std::vector<std::string> out;
+    for (const char* name : {kMainLogName, kForceLogName}) {
+      if (fs::is_regular_file(p / name, ec)) out.push_back((p / name).string());
+    }
+    if (out.empty()) throw std::runtime_error(path + ": a directory without " + kMainLogName);
+    return out;
+  }
+  const std::string name = p.filename().string();
+  const char* sibling = name == kMainLogName ? kForceLogName : name == kForceLogName ? kMainLogName : nullptr;
+  if (sibling != nullptr && fs::is_regular_file(p.parent_path() / sibling, ec)) {
+    const std::string other = (p.parent_path() / sibling).string();
+    return name == kMainLogName ? std::vector<std::string>{path, other}
+                                : std::vector<std::string>{other, path};
+  }
+  return {path};
+}
+
 void for_each_event(const std::string& path, const std::function<void(const RawEvent&)>& visit) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  const std::vector<std::string> files = run_logs(path);
+  std::vector<std::unique_ptr<lcm::LogFile>> logs;
+  std::vector<const lcm::LogEvent*> next;
+  for (const auto& f : files) {
+    logs.push_back(std::make_unique<lcm::LogFile>(f, "r"));
+    if (!logs.back()->good()) throw std::runtime_error(f + ": cannot open the log");
+    next.push_back(logs.back()->readNextEvent());
+  }
+  for (;;) {
+    std::size_t pick = next.size();
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      if (next[i] != nullptr && (pick == next.size() || next[i]->timestamp < next[pick]->timestamp)) {
+        pick = i;
+      }
+    }
+    if (pick == next.size()) break;
+    const lcm::LogEvent* ev = next[pick];
     RawEvent e;
     e.timestamp = ev->timestamp;
     e.channel = ev->channel;
     e.data = static_cast<const std::uint8_t*>(ev->data);
     e.size = static_cast<std::size_t>(ev->datalen);
     visit(e);
+    next[pick] = logs[pick]->readNextEvent();  // invalidates ev
   }
 }
 

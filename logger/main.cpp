@@ -29,6 +29,8 @@ namespace {
 
 const char* kUsage =
     "Usage: shipsim-log COMMAND LOG [options]\n"
+    "  LOG: a log, or a launched run's directory; run.lcmlog and force.lcmlog (the two buses) of\n"
+    "  one run are read together, merged in time, whichever of them is named\n"
     "  summary LOG [--json]                 what the run did\n"
     "  csv LOG --channel NAME               SHIPSIM_STATE, SHIPSIM_SOLVER_STATS, SHIPSIM_RUDDER_CMD or\n"
     "                                       SHIPSIM_EVENT as CSV (a header of names with units)\n"
@@ -44,6 +46,12 @@ const char* kUsage =
 void require_log(const std::string& path) {
   if (path.empty()) throw ConfigError("expected a log file (see --help)");
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {  // a run directory: its run.lcmlog (+ force.lcmlog)
+    if (!std::filesystem::is_regular_file(std::filesystem::path(path) / logs::kMainLogName, ec)) {
+      throw ConfigError(path + ": a directory without " + logs::kMainLogName);
+    }
+    return;
+  }
   if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(path + ": no such log file");
 }
 

@@ -72,7 +72,7 @@ target_link_libraries(lcm_wire_test PRIVATE shipsim_lcm)
 
 # Faults: garbage on every channel (tests/tools/inject.cpp publishes it), injected loss.
 add_executable(shipsim-inject tools/inject.cpp)
-target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_warnings)
+target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_common shipsim_warnings)
 shipsim_net_test(garbage garbage.sh)
 shipsim_net_test(loss loss.sh)
 # Real-time mode: pacing, overruns reported, the asynchronous autopilot; lock-step the default.

@@ -1,5 +1,7 @@
 #include "lcm_node.hpp"
 
+#include <poll.h>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -26,12 +28,21 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-LcmNode::LcmNode(const std::string& url, std::string node_name)
+LcmNode::LcmNode(const std::string& url, std::string node_name, const std::string& force_url)
     : lcm_(url), name_(std::move(node_name)), url_(url.empty() ? "(LCM default)" : url) {
   if (!lcm_.good()) {
     throw std::runtime_error(
         "cannot start LCM on " + url_ +
         " (is there a multicast route? ip link set lo up; ip route add 224.0.0.0/4 dev lo)");
+  }
+  if (!force_url.empty() && force_url != url) {
+    force_lcm_ = std::make_unique<lcm::LCM>(force_url);
+    force_url_ = force_url;
+    if (!force_lcm_->good()) {
+      throw std::runtime_error("cannot start LCM on the force bus " + force_url +
+                               " (is there a multicast route? ip link set lo up; ip route add "
+                               "224.0.0.0/4 dev lo)");
+    }
   }
   if (const char* spec = std::getenv("SHIPSIM_TEST_DROP"); spec && *spec) {
     std::stringstream in(spec);
@@ -60,7 +71,7 @@ std::int64_t LcmNode::test_dropped() const {
 }
 
 LcmNode::~LcmNode() {
-  for (auto& s : subs_) lcm_.unsubscribe(s->sub);
+  for (auto& s : subs_) s->lcm->unsubscribe(s->sub);
 }
 
 void LcmNode::trampoline(const lcm::ReceiveBuffer* rb, const std::string&, Sub* s) {
@@ -74,7 +85,21 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* rb, const std::string&, Sub* 
 }
 
 int LcmNode::handle_once(int timeout_ms) {
-  const int rc = lcm_.handleTimeout(timeout_ms);
+  int rc = 0;
+  if (!force_lcm_) {
+    rc = lcm_.handleTimeout(timeout_ms);
+  } else {
+    // Two buses: wait on both, then dispatch one message from each that has one (force first: it
+    // is the hot path). handle() does not block on a bus whose descriptor is readable.
+    pollfd fds[2] = {{force_lcm_->getFileno(), POLLIN, 0}, {lcm_.getFileno(), POLLIN, 0}};
+    rc = ::poll(fds, 2, timeout_ms);
+    if (rc > 0) {
+      rc = 0;
+      if ((fds[0].revents & POLLIN) != 0 && force_lcm_->handle() == 0) ++rc;
+      if ((fds[1].revents & POLLIN) != 0 && lcm_.handle() == 0) ++rc;
+      if ((fds[0].revents | fds[1].revents) & (POLLERR | POLLHUP | POLLNVAL)) rc = -1;
+    }
+  }
   // A signal interrupts the wait (EINTR); that is a stop, or a spurious wake-up, not a failure.
   if (rc < 0 && !stop_requested() && errno != EINTR) {
     throw std::runtime_error("LCM handle failed on " + url_);

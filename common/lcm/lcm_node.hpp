@@ -45,8 +45,11 @@ double seconds_since(Clock::time_point t0);
 
 class LcmNode {
  public:
-  // Throws std::runtime_error with a routing hint when LCM cannot start.
-  LcmNode(const std::string& url, std::string node_name);
+  // Throws std::runtime_error with a routing hint when LCM cannot start. With a `force_url` other
+  // than `url`, the node also joins the force bus: SHIPSIM_FORCE_REQUEST and SHIPSIM_FORCE_REPLY
+  // are subscribed and published there, everything else on `url` (docs/PROTOCOL.md, "Two buses").
+  // Only the integrator and the hull pass one; every other node stays off the force traffic.
+  LcmNode(const std::string& url, std::string node_name, const std::string& force_url = "");
   ~LcmNode();
   LcmNode(const LcmNode&) = delete;
   LcmNode& operator=(const LcmNode&) = delete;
@@ -69,7 +72,8 @@ class LcmNode {
       }
       handler(msg);
     };
-    sub->sub = lcm_.subscribeFunction(ch, &LcmNode::trampoline, sub.get());
+    sub->lcm = &lcm_for(ch);
+    sub->sub = sub->lcm->subscribeFunction(ch, &LcmNode::trampoline, sub.get());
     sub->sub->setQueueCapacity(queue_capacity);
     subs_.push_back(std::move(sub));
   }
@@ -83,7 +87,8 @@ class LcmNode {
     sub->decode_and_call = [handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
       handler(static_cast<const std::uint8_t*>(rb->data), rb->data_size);
     };
-    sub->sub = lcm_.subscribeFunction(ch, &LcmNode::trampoline, sub.get());
+    sub->lcm = &lcm_for(ch);
+    sub->sub = sub->lcm->subscribeFunction(ch, &LcmNode::trampoline, sub.get());
     sub->sub->setQueueCapacity(queue_capacity);
     subs_.push_back(std::move(sub));
   }
@@ -94,14 +99,14 @@ class LcmNode {
     const int n = msg.getEncodedSize();
     if (buffer_.size() < static_cast<size_t>(n)) buffer_.resize(static_cast<size_t>(n));
     if (msg.encode(buffer_.data(), 0, n) != n) throw std::logic_error("LCM encode failed on " + ch);
-    if (lcm_.publish(ch, buffer_.data(), static_cast<unsigned>(n)) != 0) {
+    if (lcm_for(ch).publish(ch, buffer_.data(), static_cast<unsigned>(n)) != 0) {
       throw std::runtime_error("LCM publish failed on " + ch);
     }
   }
 
   void publish_raw(const std::string& ch, const std::vector<std::uint8_t>& bytes) {
     if (test_drop(ch)) return;
-    if (lcm_.publish(ch, bytes.data(), static_cast<unsigned>(bytes.size())) != 0) {
+    if (lcm_for(ch).publish(ch, bytes.data(), static_cast<unsigned>(bytes.size())) != 0) {
       throw std::runtime_error("LCM publish failed on " + ch);
     }
   }
@@ -136,19 +141,30 @@ class LcmNode {
   std::int64_t test_dropped() const;
   const std::string& name() const { return name_; }
   const std::string& url() const { return url_; }
+  bool on_two_buses() const { return force_lcm_ != nullptr; }
 
   static constexpr std::size_t kMaxMessageBytes = wire::kMaxMessageBytes;
 
  private:
   struct Sub {
     LcmNode* node = nullptr;
+    lcm::LCM* lcm = nullptr;  // the bus it is on
     lcm::Subscription* sub = nullptr;
     std::function<void(const lcm::ReceiveBuffer*)> decode_and_call;
   };
   static void trampoline(const lcm::ReceiveBuffer* rb, const std::string& ch, Sub* s);
   int handle_once(int timeout_ms);  // lcm_handle_timeout's result
 
+  static bool is_force_channel(const std::string& ch) {
+    return ch == channel::kForceRequest || ch == channel::kForceReply;
+  }
+  lcm::LCM& lcm_for(const std::string& ch) {
+    return force_lcm_ && is_force_channel(ch) ? *force_lcm_ : lcm_;
+  }
+
   lcm::LCM lcm_;
+  std::unique_ptr<lcm::LCM> force_lcm_;  // the force bus, when it is not the main one
+  std::string force_url_;
   std::string name_;
   std::string url_;
   std::vector<std::unique_ptr<Sub>> subs_;

@@ -16,6 +16,9 @@ struct CommandLine {
   std::string config_file;
   std::vector<std::string> overrides;
   std::string lcm_url;
+  // The force bus (docs/PROTOCOL.md, "Two buses"): FORCE_REQUEST/FORCE_REPLY travel here. Default:
+  // $SHIPSIM_FORCE_LCM_URL, else force_bus_url(lcm_url). Only the integrator and the hull join it.
+  std::string force_lcm_url;
   bool check_only = false;
   boost::program_options::variables_map vm;  // for the program's own options
   Config config;
@@ -28,6 +31,12 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
                                const std::string& purpose,
                                const boost::program_options::options_description& extra = {},
                                bool needs_config = true);
+
+// The force bus's URL derived from the main bus's (docs/PROTOCOL.md, "Two buses"): a udpm URL with
+// an explicit port P gets the same group and options on port P + 1 (LCM 1.3.1 separates traffic by
+// port only, reference/lcm.md 1.11). Any other URL (empty = LCM's default, memq://, a udpm URL
+// without a port, or port 65535) gives itself back: one bus carries everything.
+std::string force_bus_url(const std::string& main_url);
 
 // Runs `body`, turning a ConfigError into one line and exit 2, any other exception into one line and
 // exit 1.

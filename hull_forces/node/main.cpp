@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     if (cl.check_only) return 0;
     install_stop_handlers();
     const double startup = cl.config.number("run.startup_timeout_s");
-    LcmNode node(cl.lcm_url, "hull_forces");
+    LcmNode node(cl.lcm_url, "hull_forces", cl.force_lcm_url);
 
     std::int64_t field_id = -1;
     bool have_field = false;

@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
     install_stop_handlers();
     const Timing timing{cl.config.number("run.rpc_retry_s"), cl.config.number("run.node_timeout_s")};
     const double startup = cl.config.number("run.startup_timeout_s");
-    LcmNode node(cl.lcm_url, "integrator");
+    LcmNode node(cl.lcm_url, "integrator", cl.force_lcm_url);
 
     HullProperties props;
     bool have_props = false;

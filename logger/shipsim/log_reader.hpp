@@ -33,7 +33,17 @@ struct RawEvent {
 
 // Calls `visit` for every complete event; a truncated tail ends the reading cleanly.
 // Throws std::runtime_error if the file cannot be opened.
+// A launched run's two logs (docs/PROTOCOL.md, "Two buses").
+inline constexpr const char* kMainLogName = "run.lcmlog";
+inline constexpr const char* kForceLogName = "force.lcmlog";
+
+// Every event of a run in time order. `path` is a run directory, its main-bus log (run.lcmlog) or
+// its force-bus log (force.lcmlog): a launched run records each bus in its own file (docs/PROTOCOL.md,
+// "Two buses"), and the two are merged by receive time (ties: the main bus first). A log with no
+// sibling (shipsim-run's, a renamed copy) is read alone.
 void for_each_event(const std::string& path, const std::function<void(const RawEvent&)>& visit);
+// The log files `path` stands for, as for_each_event reads them (one or two).
+std::vector<std::string> run_logs(const std::string& path);
 
 struct Summary {
   std::optional<run_info_t> run_info;

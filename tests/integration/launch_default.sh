@@ -13,6 +13,17 @@ for ch in WAVE_FIELD HULL_PROPERTIES FORCE_REQUEST FORCE_REPLY STATE RUDDER_CMD 
   check "the log holds SHIPSIM_$ch" grep -q "\"SHIPSIM_$ch\":[1-9]" "$TMP/run/summary.json"
 done
 check "the run reached t_end = 60 s" grep -q '"final_state":{"t":60,' "$TMP/run/summary.json"
+# Two buses (docs/PROTOCOL.md): the main bus's recorder, a node on the main bus like the wave and
+# autopilot processes, receives no force message; the force bus's recorder gets them all; the
+# summary of either log or of the run directory merges both.
+check "the force bus has its own log" [ -s "$TMP/run/force.lcmlog" ]
+check "no force message reached the main bus" bash -c "! grep -aq SHIPSIM_FORCE_ '$TMP/run/run.lcmlog'"
+check "the force bus carries force messages only" bash -c \
+  "! grep -ao 'SHIPSIM_[A-Z_]*' '$TMP/run/force.lcmlog' | grep -vq '^SHIPSIM_FORCE_RE'"
+"$BIN/shipsim-log" summary "$TMP/run/force.lcmlog" --json > "$TMP/summary_force.json"
+check "the summary of force.lcmlog is the run's" cmp -s "$TMP/run/summary.json" "$TMP/summary_force.json"
+"$BIN/shipsim-log" summary "$TMP/run" --json > "$TMP/summary_dir.json"
+check "the summary of the run directory is the run's" cmp -s "$TMP/run/summary.json" "$TMP/summary_dir.json"
 check "no seq gaps" bash -c "! grep -o '\"seq_gaps\":{[^}]*}' '$TMP/run/summary.json' | grep -q ':[1-9]'"
 check "transport is lcm" grep -q '"transport":"lcm"' "$TMP/run/summary.json"
 check "every force call went over LCM" bash -c \

@@ -12,6 +12,7 @@
 //
 // It waits for STATE seq >= --wait-seq first, and prints "expect CHANNEL N" for each channel
 // (every message it sent there must be rejected by that channel's subscriber), then "done".
+#include <poll.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -21,6 +22,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <thread>
@@ -34,6 +36,8 @@
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/ship_state_t.hpp>
 #include <shipsim/wave_field_t.hpp>
+
+#include "shipsim/cli.hpp"
 
 namespace {
 
@@ -131,6 +135,7 @@ std::vector<Bytes> wire_garbage(const Bytes& good, const Bytes& other, std::mt19
 // method-handler template instantiated on a class local to main.)
 struct Hooks {
   lcm::LCM* lcm;
+  lcm::LCM* force;  // the force bus (docs/PROTOCOL.md, "Two buses"); == lcm on one bus
   std::int32_t me;
   int spoof;
   std::int64_t seq = -1, utime = 0;
@@ -138,11 +143,11 @@ struct Hooks {
   bool spoofing = false;
   std::map<std::string, int>* sent;
   void pub(const std::string& ch, const Bytes& b) {
-    lcm->publish(ch, b.data(), static_cast<unsigned>(b.size()));
+    (ch == kReq || ch == kRep ? force : lcm)->publish(ch, b.data(), static_cast<unsigned>(b.size()));
     ++(*sent)[ch];
   }
   void on_state(const lcm::ReceiveBuffer* rb, const std::string&) {
-    ship_state_t s;
+    ship_state_t s{};
     if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return;
     bool finite = std::isfinite(s.t_s) && std::isfinite(s.rudder_rad);
     for (int i = 0; i < 6; ++i) finite = finite && std::isfinite(s.eta[i]) && std::isfinite(s.nu[i]);
@@ -157,7 +162,7 @@ struct Hooks {
     pub(kState, encode(bad));
   }
   void on_request(const lcm::ReceiveBuffer* rb, const std::string&) {
-    force_request_t r;
+    force_request_t r{};
     if (!spoofing || requests_spoofed >= spoof) return;
     if (r.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || r.client_id == me) return;
     if (r.num_states < 1 || r.num_states > 64) return;
@@ -192,7 +197,7 @@ void on_request_cb(const lcm::ReceiveBuffer* rb, const std::string& ch, Hooks* h
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url;
+  std::string url, force_url;
   int wait_seq = 3, spoof = 20, gap_ms = 2;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -204,11 +209,12 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--lcm-url") url = value();
+    else if (a == "--force-lcm-url") force_url = value();
     else if (a == "--wait-seq") wait_seq = std::stoi(value());
     else if (a == "--spoof") spoof = std::stoi(value());
     else if (a == "--gap-ms") gap_ms = std::stoi(value());
     else {
-      std::cerr << "usage: shipsim-inject --lcm-url URL [--wait-seq K] [--spoof N] [--gap-ms MS]\n";
+      std::cerr << "usage: shipsim-inject --lcm-url URL [--force-lcm-url URL] [--wait-seq K] [--spoof N] [--gap-ms MS]\n";
       return 2;
     }
   }
@@ -221,17 +227,38 @@ int main(int argc, char** argv) {
     std::cerr << "shipsim-inject: cannot start LCM on " << url << "\n";
     return 1;
   }
+  // The force bus: the launcher's rule unless given (force_bus_url, common/cli.cpp).
+  if (force_url.empty()) force_url = force_bus_url(url);
+  std::unique_ptr<lcm::LCM> force_bus;
+  if (force_url != url) {
+    force_bus = std::make_unique<lcm::LCM>(force_url);
+    if (!force_bus->good()) {
+      std::cerr << "shipsim-inject: cannot start LCM on " << force_url << "\n";
+      return 1;
+    }
+  }
+  lcm::LCM& force = force_bus ? *force_bus : lcm;
+  // Handles one message of either bus, waiting up to timeout_ms; returns how many it handled.
+  auto handle = [&](int timeout_ms) {
+    if (!force_bus) return lcm.handleTimeout(timeout_ms) > 0 ? 1 : 0;
+    pollfd fds[2] = {{force.getFileno(), POLLIN, 0}, {lcm.getFileno(), POLLIN, 0}};
+    if (::poll(fds, 2, timeout_ms) <= 0) return 0;
+    int n = 0;
+    if ((fds[0].revents & POLLIN) != 0 && force.handle() == 0) ++n;
+    if ((fds[1].revents & POLLIN) != 0 && lcm.handle() == 0) ++n;
+    return n;
+  };
   const auto me = static_cast<std::int32_t>(getpid());
   std::map<std::string, int> sent;
   auto publish = [&](const std::string& ch, const Bytes& b) {
-    lcm.publish(ch, b.data(), static_cast<unsigned>(b.size()));
+    (ch == kReq || ch == kRep ? force : lcm).publish(ch, b.data(), static_cast<unsigned>(b.size()));
     ++sent[ch];
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
   };
 
-  Hooks hooks{&lcm, me, spoof, -1, 0, 0, 0, false, &sent};
+  Hooks hooks{&lcm, &force, me, spoof, -1, 0, 0, 0, false, &sent};
   lcm.subscribeFunction(kState, &on_state_cb, &hooks);
-  lcm.subscribeFunction(kReq, &on_request_cb, &hooks);
+  force.subscribeFunction(kReq, &on_request_cb, &hooks);
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (hooks.seq < wait_seq) {
@@ -239,7 +266,7 @@ int main(int argc, char** argv) {
       std::cerr << "shipsim-inject: no SHIPSIM_STATE seq " << wait_seq << " within 30 s\n";
       return 1;
     }
-    lcm.handleTimeout(50);
+    handle(50);
   }
   const std::int64_t seq = hooks.seq;
   hooks.spoofing = true;
@@ -359,15 +386,14 @@ int main(int argc, char** argv) {
 
   for (const auto& [ch, b] : cases) {
     publish(ch, b);
-    lcm.handleTimeout(0);
-    while (lcm.handleTimeout(0) > 0) {
+    while (handle(0) > 0) {
     }
   }
   // Let the spoofing run its course.
   const auto spoof_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while ((hooks.requests_spoofed < spoof || hooks.states_spoofed < spoof) &&
          std::chrono::steady_clock::now() < spoof_deadline) {
-    lcm.handleTimeout(20);
+    handle(20);
   }
   if (hooks.requests_spoofed < spoof || hooks.states_spoofed < spoof) {
     std::cerr << "shipsim-inject: the run ended before " << spoof << " requests and states were spoofed ("
