@@ -54,24 +54,26 @@ trap - EXIT
 echo "loaded_loss: recorder $recorder, $trials trials, $launches launches, $lost messages lost"
 
 # A recorder that gets no CPU for a while (what a loaded machine does to it, made repeatable):
-# the recorder is stopped 5 times for 0.2 s during a launch, while the network keeps exchanging
+# the recorders are stopped 5 times for 0.2 s during a launch, while the network keeps exchanging
 # about 6000 force messages a second. The socket buffer must hold them and the recorder must catch
 # up without dropping. lcm-logger (default socket buffer, 31-message queue) loses hundreds here.
 "$LAUNCH" --recorder "$recorder" --scenario "$TMP/default.ini" --out "$TMP/stalled" \
   > "$TMP/stalled.stdout" 2> "$TMP/stalled.stderr" &
 launch_pid=$!
-rec_pid=""
-for _ in $(seq 1 100); do
-  rec_pid=$(pgrep -f -- "$recorder.*$TMP/stalled/run.lcmlog" | head -n 1)
-  [ -n "$rec_pid" ] && [ -s "$TMP/stalled/run.lcmlog" ] && break
+# Both recorders (main bus and force bus, docs/PROTOCOL.md "Two buses"; one with lcm-logger on a
+# single bus) once their logs exist.
+rec_pids=""
+for _ in $(seq 1 150); do
+  rec_pids=$(pgrep -f -- "$recorder.*$TMP/stalled/(run|force).lcmlog" | tr '\n' ' ')
+  [ "$(echo $rec_pids | wc -w)" -ge 2 ] && [ -s "$TMP/stalled/run.lcmlog" ] && break
   sleep 0.02
 done
-check "the stalled run's recorder was found" [ -n "$rec_pid" ]
+check "the stalled run's two recorders were found ($rec_pids)" [ "$(echo $rec_pids | wc -w)" -ge 2 ]
 for _ in 1 2 3 4 5; do
   sleep 0.2
-  [ -n "$rec_pid" ] && kill -STOP "$rec_pid" 2>/dev/null
+  [ -n "$rec_pids" ] && kill -STOP $rec_pids 2>/dev/null
   sleep 0.2
-  [ -n "$rec_pid" ] && kill -CONT "$rec_pid" 2>/dev/null
+  [ -n "$rec_pids" ] && kill -CONT $rec_pids 2>/dev/null
 done
 wait "$launch_pid"
 rc=$?
