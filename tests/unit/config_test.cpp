@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shipsim/cli.hpp"
 #include "shipsim/config.hpp"
 
 using shipsim::Config;
@@ -81,4 +82,19 @@ TEST(Config, ResolvedIniReloadsToTheSameValues) {
   EXPECT_TRUE(b.is_set("wave.height_m"));
   EXPECT_FALSE(b.is_set("ship.roll_damping_ratio"));
   EXPECT_EQ(Config::from_ini_text(b.to_ini(), "again").to_ini(), b.to_ini());
+}
+
+// The force bus's URL (docs/PROTOCOL.md, "Two buses"): the main udpm URL on the next port, the same
+// group and options; anything else carries both buses itself.
+TEST(ForceBusUrl, NextPortOfAUdpmUrl) {
+  EXPECT_EQ(shipsim::force_bus_url("udpm://239.255.76.67:7667?ttl=0"), "udpm://239.255.76.67:7668?ttl=0");
+  EXPECT_EQ(shipsim::force_bus_url("udpm://239.255.76.68:20000"), "udpm://239.255.76.68:20001");
+  EXPECT_EQ(shipsim::force_bus_url("udpm://239.255.76.67:7667?ttl=0&recv_buf_size=65536"),
+            "udpm://239.255.76.67:7668?ttl=0&recv_buf_size=65536");
+}
+TEST(ForceBusUrl, OtherUrlsAreOneBus) {
+  for (const char* u : {"", "memq://", "udpm://239.255.76.67?ttl=0", "udpm://239.255.76.67:65535",
+                        "udpm://239.255.76.67:x1?ttl=0", "file:///tmp/a.lcmlog?mode=w"}) {
+    EXPECT_EQ(shipsim::force_bus_url(u), u) << u;
+  }
 }
