@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Transport benchmark (issue 14): in one session, medians of REPEATS runs each,
 #  - the bare LCM round trip (shipsim-lcm-rtt) of the force messages' size and of 200/2000/20000 B;
-#  - the capsize scenario through the process network (shipsim-launch) and in one process
+#  - the capsize scenario through the process network (shipsim-launch; two buses, and one bus as
+#    before issue 14) and in one process
 #    (shipsim-run) for merson (h = 0.01 s), rk4 and radau-iia-3 (the scenario's h): wall time per
 #    force round trip, its ratio to the bare round trip, and the real-time factor.
 # Writes docs/results/transport.md.
@@ -47,20 +48,25 @@ method_sets() {  # the --set arguments of one method
   esac
 }
 
-# Network and in-process runs, interleaved so that both see the same machine load.
+# Network (two buses, and one bus as before issue 14: a main URL on port 65535 has no next port,
+# so the force traffic shares it, docs/PROTOCOL.md "Two buses") and in-process runs, interleaved so
+# that all see the same machine load.
 for m in "${methods[@]}"; do
-  : > "$tmp/$m.net_us"; : > "$tmp/$m.run_us"; : > "$tmp/$m.net_rt"; : > "$tmp/$m.run_rt"
+  for col in net one run; do : > "$tmp/$m.${col}_us"; : > "$tmp/$m.${col}_rt"; done
   for i in $(seq 1 "$repeats"); do
     # shellcheck disable=SC2046
     "$root/scripts/shipsim-launch" --scenario "$scenario" $(method_sets "$m") --out "$tmp/$m.launch$i" \
       > /dev/null 2>&1
     # shellcheck disable=SC2046
+    "$root/scripts/shipsim-launch" --scenario "$scenario" $(method_sets "$m") --out "$tmp/$m.onebus$i" \
+      --lcm-url 'udpm://239.255.76.67:65535?ttl=0' > /dev/null 2>&1
+    # shellcheck disable=SC2046
     "$bin/shipsim-run" --config "$scenario" $(method_sets "$m") --out "$tmp/$m.run$i" > /dev/null
-    for k in launch run; do
+    for k in launch onebus run; do
       s="$tmp/$m.$k$i/summary.json"
       w=$(num wall_s "$s"); c=$(num force_round_trips "$s")
       t=$(grep -o '"final_state":{"t":[0-9.e+-]*' "$s" | cut -d: -f3)
-      col=$([ $k = launch ] && echo net || echo run)
+      case $k in launch) col=net ;; onebus) col=one ;; *) col=run ;; esac
       awk -v w="$w" -v c="$c" 'BEGIN { print 1e6 * w / c }' >> "$tmp/$m.${col}_us"
       awk -v w="$w" -v t="$t" 'BEGIN { print t / w }' >> "$tmp/$m.${col}_rt"
       echo "$c" > "$tmp/$m.${col}_calls"
@@ -112,13 +118,15 @@ mkdir -p "$(dirname "$out")"
   echo "Wall time of the integration (first state to last) divided by the run's force round trips"
   echo "(batched calls); merson at h = 0.01 s, the others at the scenario's h."
   echo
-  echo "| method | force round trips (network / one process) | network [µs] | network / bare round trip | one process [µs] | network / one process | real-time factor, network | real-time factor, one process |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| method | force round trips (network / one process) | network, two buses [µs] | / bare round trip | network, one bus (before) [µs] | / bare round trip | one process [µs] | two buses / one process | real-time factor: two buses, one bus, one process |"
+  echo "|---|---|---|---|---|---|---|---|---|"
   for m in "${methods[@]}"; do
     awk -v m="$m" -v cn="$(cat "$tmp/$m.net_calls")" -v cr="$(cat "$tmp/$m.run_calls")" \
-      -v n="$(median < "$tmp/$m.net_us")" -v r="$(median < "$tmp/$m.run_us")" -v b="$rtt_force" \
-      -v rn="$(median < "$tmp/$m.net_rt")" -v rr="$(median < "$tmp/$m.run_rt")" 'BEGIN {
-      printf "| %s | %d / %d | %.1f | %.2f | %.2f | %.1f | %.1f | %.1f |\n", m, cn, cr, n, n / b, r, n / r, rn, rr }'
+      -v n="$(median < "$tmp/$m.net_us")" -v o="$(median < "$tmp/$m.one_us")" \
+      -v r="$(median < "$tmp/$m.run_us")" -v b="$rtt_force" -v rn="$(median < "$tmp/$m.net_rt")" \
+      -v ro="$(median < "$tmp/$m.one_rt")" -v rr="$(median < "$tmp/$m.run_rt")" 'BEGIN {
+      printf "| %s | %d / %d | %.1f | %.2f | %.1f | %.2f | %.2f | %.1f | %.1f, %.1f, %.1f |\n",
+        m, cn, cr, n, n / b, o, o / b, r, n / r, rn, ro, rr }'
   done
   echo
   echo "Goals (issue 14): network / bare round trip <= 1.2; one process >= 500x real time for merson."
