@@ -76,9 +76,10 @@ done
 
 # The force messages' size, from a log of the network run: the round trip carries a request one way
 # and a reply the other; the bare round trip is timed at their mean size.
-req=$(event_size "$tmp/merson.launch1/run.lcmlog" SHIPSIM_FORCE_REQUEST)
-rep=$(event_size "$tmp/merson.launch1/run.lcmlog" SHIPSIM_FORCE_REPLY)
+req=$(event_size "$tmp/merson.launch1/force.lcmlog" SHIPSIM_FORCE_REQUEST)  # the force bus's log
+rep=$(event_size "$tmp/merson.launch1/force.lcmlog" SHIPSIM_FORCE_REPLY)
 force_size=$(( (req + rep + 1) / 2 ))
+[ -n "$req" ] && [ -n "$rep" ] || { echo "transport_bench: no force messages in $tmp/merson.launch1/force.lcmlog" >&2; exit 1; }
 [ "$force_size" -lt 8 ] && force_size=8
 
 rtt_rows=""
