@@ -51,6 +51,8 @@ function(shipsim_net_test name script)
     TIMEOUT 300 RUN_SERIAL TRUE)
 endfunction()
 shipsim_net_test(launch_default launch_default.sh)
+# Three launches beside a CPU hog and a disk writer lose no message (issue 14).
+shipsim_net_test(loaded_loss loaded_loss.sh)
 shipsim_net_test(run_matches_launch run_matches_launch.sh)
 # (every registry method, fixed and adaptive, twice each: about 130 s on 2 shared cores)
 set_tests_properties(run_matches_launch PROPERTIES TIMEOUT 600)
@@ -72,7 +74,7 @@ target_link_libraries(lcm_wire_test PRIVATE shipsim_lcm)
 
 # Faults: garbage on every channel (tests/tools/inject.cpp publishes it), injected loss.
 add_executable(shipsim-inject tools/inject.cpp)
-target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_lcm shipsim_warnings)
+target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_lcm shipsim_common shipsim_warnings)
 shipsim_net_test(garbage garbage.sh)
 shipsim_net_test(loss loss.sh)
 # Real-time mode: pacing, overruns reported, the asynchronous autopilot; lock-step the default.
