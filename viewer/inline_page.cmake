@@ -1,0 +1,35 @@
+# The inlining build step: cmake -DTHREE=.. -DTHREE_SHA256=.. -DHTML=.. -DCSS=.. -DJS=.. -DOUT=.. -P
+# Writes one HTML page with the style, three.js and the page's code inlined. three.js is checked
+# against its pinned SHA-256 first (third_party/three/README.md), then its closing export list
+# `export{a as X,...};` becomes `const THREE={X:a,...};` so the page's code can follow it in the same
+# module script (a file:// page cannot import a second file). The page's code goes in a block of its
+# own, so its names cannot clash with the minified ones.
+file(SHA256 "${THREE}" actual)
+if(NOT actual STREQUAL THREE_SHA256)
+  message(FATAL_ERROR "${THREE}: SHA-256 ${actual}, expected ${THREE_SHA256} (the pinned three.js)")
+endif()
+file(READ "${THREE}" three)
+string(FIND "${three}" "export{" at REVERSE)
+if(at LESS 0)
+  message(FATAL_ERROR "${THREE}: no closing export list")
+endif()
+string(SUBSTRING "${three}" 0 ${at} code)
+string(SUBSTRING "${three}" ${at} -1 exports)
+string(STRIP "${exports}" exports)
+if(NOT exports MATCHES "^export{[A-Za-z0-9_$, ]+};?$")
+  message(FATAL_ERROR "${THREE}: the export list is not of the form export{a as X,...};")
+endif()
+string(REGEX REPLACE "^export{(.*)};?$" "\\1" exports "${exports}")
+string(REGEX REPLACE "([A-Za-z0-9_$]+) as ([A-Za-z0-9_$]+)" "\\2:\\1" exports "${exports}")
+file(READ "${HTML}" page)
+file(READ "${CSS}" css)
+file(READ "${JS}" js)
+string(REPLACE "/*@VIEW_CSS@*/" "${css}" page "${page}")
+string(FIND "${page}" "/*@THREE_JS@*/" three_at)
+string(FIND "${page}" "/*@VIEW_JS@*/" js_at)
+if(three_at LESS 0 OR js_at LESS 0)
+  message(FATAL_ERROR "${HTML}: a slot is missing")
+endif()
+string(REPLACE "/*@VIEW_JS@*/" "{\n${js}\n}" page "${page}")
+string(REPLACE "/*@THREE_JS@*/" "${code}\nconst THREE={${exports}};" page "${page}")
+file(WRITE "${OUT}" "${page}")

@@ -1,0 +1,184 @@
+#include "live_server.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "lcm_node.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/page_html.hpp"
+#include "shipsim/view_data.hpp"
+
+namespace shipsim::view {
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+
+// Every message of the run so far, in order: a page that connects late gets the whole run.
+class History {
+ public:
+  void add(std::string msg) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      messages_.push_back(std::move(msg));
+    }
+    changed_.notify_all();
+  }
+  // Waits up to `timeout` for messages after the first `from`; returns them.
+  std::vector<std::string> after(std::size_t from, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait_for(lock, timeout, [&] { return messages_.size() > from; });
+    if (messages_.size() <= from) return {};
+    return {messages_.begin() + static_cast<std::ptrdiff_t>(from), messages_.end()};
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::string> messages_;
+};
+
+void listen_to_run(const std::string& url, History& history, std::atomic<bool>& stop) {
+  LcmNode node(url, "shipsim-view");
+  std::optional<hull_properties_t> props;
+  std::int64_t field_id = -1;
+  bool have_run = false;
+  node.subscribe<run_info_t>(channel::kRunInfo, [&](const run_info_t& r) {
+    if (have_run) return;
+    try {
+      history.add("{\"run\":" + run_json(r, props) + "}");
+      have_run = true;
+    } catch (const std::exception& e) {  // e.g. the hull file is not on this machine
+      std::cerr << "shipsim-view: warning: cannot show the run's hull: " << e.what() << "\n";
+    }
+  });
+  node.subscribe<hull_properties_t>(channel::kHullProperties, [&](const hull_properties_t& h) {
+    if (props) return;  // latched: repeated until the run ends
+    props = h;
+    history.add("{\"props\":{\"lpp_m\":" + std::to_string(h.lpp_m) + ",\"beam_m\":" +
+                std::to_string(h.beam_m) + ",\"depth_m\":" + std::to_string(h.depth_m) +
+                ",\"draft_m\":" + std::to_string(h.draft_m) + "}}");
+  });
+  node.subscribe<wave_field_t>(channel::kWaveField, [&](const wave_field_t& w) {
+    if (w.field_id == field_id) return;
+    field_id = w.field_id;
+    history.add("{\"wave\":" + wave_json(w) + "}");
+  });
+  node.subscribe<ship_state_t>(channel::kState, [&](const ship_state_t& s) {
+    history.add("{\"state\":" + state_json(s) + "}");
+  });
+  node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) {
+    history.add("{\"event\":" + event_json(e) + "}");
+  });
+  while (!stop && !stop_requested()) node.spin_for(0.2);
+}
+
+void serve_connection(tcp::socket socket, History& history, const std::atomic<bool>& stop) {
+  // A connection that never sends (a browser's speculative one) blocks here; such threads are
+  // detached, and own what they use, so they cannot hold the program's exit up.
+  beast::error_code ec;
+  beast::flat_buffer buffer;
+  http::request<http::string_body> req;
+  http::read(socket, buffer, req, ec);
+  if (ec) return;
+  if (websocket::is_upgrade(req) && req.target() == "/stream") {
+    websocket::stream<tcp::socket> ws(std::move(socket));
+    ws.accept(req, ec);
+    if (ec) return;
+    ws.text(true);
+    std::size_t sent = 0;
+    while (!stop && !stop_requested()) {
+      for (const std::string& m : history.after(sent, std::chrono::milliseconds(200))) {
+        ws.write(asio::buffer(m), ec);
+        if (ec) return;  // the page went away
+        ++sent;
+      }
+    }
+    ws.close(websocket::close_code::going_away, ec);
+    return;
+  }
+  http::response<http::string_body> res;
+  res.version(req.version());
+  res.keep_alive(false);
+  if (req.method() == http::verb::get && (req.target() == "/" || req.target() == "/index.html")) {
+    res.result(http::status::ok);
+    res.set(http::field::content_type, "text/html; charset=utf-8");
+    res.set(http::field::cache_control, "no-store");
+    res.body() = page_with_data(page_html(), "{\"live\":true}");
+  } else {
+    res.result(http::status::not_found);
+    res.set(http::field::content_type, "text/plain");
+    res.body() = "shipsim-view serves / and the WebSocket /stream\n";
+  }
+  res.prepare_payload();
+  http::write(socket, res, ec);
+  socket.shutdown(tcp::socket::shutdown_send, ec);
+}
+
+}  // namespace
+
+int serve_live(const std::string& lcm_url, unsigned short port, std::ostream& out) {
+  install_stop_handlers();
+  // Never destroyed: detached connection threads hold sockets of it until the process ends.
+  static asio::io_context* io = new asio::io_context;
+  tcp::acceptor acceptor(*io);
+  const tcp::endpoint at(asio::ip::make_address("127.0.0.1"), port);
+  beast::error_code ec;
+  acceptor.open(at.protocol(), ec);
+  if (!ec) acceptor.set_option(asio::socket_base::reuse_address(true), ec);
+  if (!ec) acceptor.bind(at, ec);
+  if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec) {
+    throw std::runtime_error("cannot listen on 127.0.0.1:" + std::to_string(port) + ": " + ec.message());
+  }
+  acceptor.non_blocking(true);  // so the loop below sees a stop request
+
+  auto history = std::make_shared<History>();
+  auto stop = std::make_shared<std::atomic<bool>>(false);
+  std::exception_ptr lcm_error;
+  std::thread listener([&] {
+    try {
+      listen_to_run(lcm_url, *history, *stop);
+    } catch (...) {
+      lcm_error = std::current_exception();
+      *stop = true;
+    }
+  });
+  out << "shipsim-view: serving http://127.0.0.1:" << acceptor.local_endpoint().port()
+      << "/ (the run on " << lcm_url << "); Ctrl-C ends" << std::endl;
+
+  while (!*stop && !stop_requested()) {
+    tcp::socket socket(*io);
+    acceptor.accept(socket, ec);
+    if (ec == asio::error::would_block || ec == asio::error::try_again) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
+    if (ec) continue;
+    socket.non_blocking(false, ec);
+    std::thread([history, stop](tcp::socket s) { serve_connection(std::move(s), *history, *stop); },
+                std::move(socket))
+        .detach();
+  }
+  *stop = true;
+  listener.join();
+  if (lcm_error) std::rethrow_exception(lcm_error);
+  return 0;
+}
+
+}  // namespace shipsim::view
