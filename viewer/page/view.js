@@ -15,6 +15,7 @@ window.addEventListener('unhandledrejection', (e) => noteError(e.reason));
 body.dataset.errors = '0';
 
 const data = JSON.parse(document.getElementById('run-data').textContent);
+body.dataset.parsedMs = String(Math.round(performance.now()));  // navigation start to data parsed
 const DEG = 180 / Math.PI;
 
 // ---- the run's data (a log's, or what the live stream has brought so far) ----
@@ -399,9 +400,20 @@ function frame(now) {
 window.addEventListener('resize', requestRender);
 
 // URL fragment: #t=12.5 (moves the slider there, through the same input event a drag fires, and
-// pauses), #camera=follow, #paused.
+// pauses), #camera=follow, #paused; #probe=T1,T2,... moves the slider to each time in turn and
+// records "t:roll_deg" of each in data-probe (the tests' read-back).
 function applyFragment() {
   const q = new URLSearchParams(location.hash.slice(1));
+  if (q.has('probe')) {
+    setPlaying(false);
+    const out = [];
+    for (const t of q.get('probe').split(',')) {
+      slider.value = t;
+      slider.dispatchEvent(new Event('input'));
+      out.push(body.dataset.t + ':' + body.dataset.rollDeg);
+    }
+    body.dataset.probe = out.join(' ');
+  }
   if (q.has('camera')) setCamera(q.get('camera') === 'follow' ? 'follow' : 'orbit');
   if (q.has('paused')) setPlaying(false);
   if (q.has('t')) {

@@ -1,0 +1,52 @@
+# shipsim-view LOG --out view.html in a real browser (headless chromium, WebGL through SwiftShader),
+# inside a network namespace with no way out, so the page can only work if it is self-contained:
+# it loads without a console error, draws a non-blank 3-D view, and the slider moved to a time puts
+# the ship at the roll the log holds for that time.
+. "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/lib_chromium.sh"
+scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
+"$BIN/shipsim-run" --config "$TMP/default.ini" --out "$TMP/run" > /dev/null 2> "$TMP/run.err"
+check "shipsim-run default ($(tail -n 1 "$TMP/run.err"))" [ -s "$TMP/run/run.lcmlog" ]
+"$BIN/shipsim-view" "$TMP/run/run.lcmlog" --out "$TMP/view.html" --json > "$TMP/view.json" 2> "$TMP/view.err"
+rc=$?
+check "shipsim-view exit status 0 (was $rc; $(cat "$TMP/view.err"))" [ "$rc" = 0 ]
+check "--json names the states (601)" grep -q '"states":601' "$TMP/view.json"
+check "no .part file left" [ ! -e "$TMP/view.html.part" ]
+# Self-contained: nothing is fetched (no src=, href= or import of another file).
+check "the page loads no other file" bash -c "! grep -qE '<script[^>]* src=|<link[^>]* href=|import[ (]*\"' '$TMP/view.html'"
+
+# The slider moved to three logged instants: the page's roll equals the log's (CSV, 17 digits; the
+# page gets 9 significant digits, 1e-9 rad at most, so 1e-6 deg is the bound).
+times="12.3 30 47.7"
+chromium_run "$TMP/probe.dom" "$TMP/probe.err" --virtual-time-budget=3000 --dump-dom \
+  "file://$TMP/view.html#probe=$(echo $times | tr ' ' ',')"
+check "the page is ready" [ "$(body_attr "$TMP/probe.dom" ready)" = 1 ]
+check "no error in the page ($(body_attr "$TMP/probe.dom" last-error))" [ "$(body_attr "$TMP/probe.dom" errors)" = 0 ]
+check "no console message from the page ($(grep ':CONSOLE' "$TMP/probe.err" | grep -m 1 'source: file:'))" bash -c "! grep ':CONSOLE' '$TMP/probe.err' | grep -q 'source: file:'"
+check "all states in the page" [ "$(body_attr "$TMP/probe.dom" states)" = 601 ]
+"$BIN/shipsim-log" csv "$TMP/run/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/states.csv"
+probe=$(body_attr "$TMP/probe.dom" probe)
+for t in $times; do
+  logged=$(awk -F, -v t="$t" 'NR > 1 && ($2 - t) * ($2 - t) < 1e-12 { printf "%.12f", $6 * 45 / atan2(1, 1) }' "$TMP/states.csv")
+  shown=$(echo "$probe" | tr ' ' '\n' | awk -F: -v t="$t" '($1 - t) * ($1 - t) < 1e-12 { print $2 }')
+  check "roll at t = $t s: page $shown deg, log $logged deg" \
+    awk -v a="$shown" -v b="$logged" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d * d < 1e-12) }'
+done
+# The roll changes over the run, so equal values above are no accident.
+check "the probed rolls differ" [ "$(echo "$probe" | tr ' ' '\n' | cut -d: -f2 | sort -u | wc -l)" = 3 ]
+
+# A screenshot at t = 30 s in the follow camera: the 3-D view is not blank. A canvas that drew
+# nothing is one colour (std 0); the default run's view measures about 38 (sky, sea, hull).
+chromium_run /dev/null "$TMP/shot.err" --virtual-time-budget=3000 --screenshot="$TMP/shot.png" \
+  "file://$TMP/view.html#t=30"
+stats=$(python3 "$ROOT/tests/tools/png_stats.py" "$TMP/shot.png" 0 0.1 0.65 0.9)
+check "the 3-D view is not blank (luminance mean, std: $stats; std > 15)" \
+  awk -v s="$(echo "$stats" | cut -d' ' -f2)" 'BEGIN { exit !(s > 15) }'
+
+# Bad input: one line, exit status 2, nothing written.
+expect_error "no such log" "no-such.lcmlog" "$BIN/shipsim-view" "$TMP/no-such.lcmlog" --out "$TMP/x.html"
+echo "not a log" > "$TMP/garbage.lcmlog"
+expect_error "a file that is no shipsim log" "RUN_INFO" "$BIN/shipsim-view" "$TMP/garbage.lcmlog" --out "$TMP/x.html"
+expect_error "no --out" "--out" "$BIN/shipsim-view" "$TMP/run/run.lcmlog"
+check "nothing written for bad input" [ ! -e "$TMP/x.html" ]
+finish
