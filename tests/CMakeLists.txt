@@ -60,7 +60,8 @@ shipsim_net_test(from_log from_log.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
 # The browser view in headless chromium (skipped, exit 77, where chromium is not installed).
 shipsim_net_test(viewer_page viewer_page.sh)
-set_tests_properties(viewer_page PROPERTIES SKIP_RETURN_CODE 77)
+shipsim_net_test(viewer_live viewer_live.sh)
+set_tests_properties(viewer_page viewer_live PROPERTIES SKIP_RETURN_CODE 77)
 shipsim_net_test(log_tools log_tools.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
