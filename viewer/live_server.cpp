@@ -144,7 +144,7 @@ int serve_live(const std::string& lcm_url, unsigned short port, std::ostream& ou
   if (!ec) acceptor.bind(at, ec);
   if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
   if (ec) {
-    throw std::runtime_error("cannot listen on 127.0.0.1:" + std::to_string(port) + ": " + ec.message());
+    throw ConfigError("--port " + std::to_string(port) + ": cannot listen on 127.0.0.1: " + ec.message());
   }
   acceptor.non_blocking(true);  // so the loop below sees a stop request
 

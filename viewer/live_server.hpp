@@ -8,7 +8,7 @@
 namespace shipsim::view {
 
 // Serves until SIGINT/SIGTERM; prints "shipsim-view: serving http://127.0.0.1:PORT/ ..." on `out`
-// once listening (port 0: any free port). Throws std::runtime_error when it cannot listen.
+// once listening (port 0: any free port). Throws ConfigError when it cannot listen on the port.
 int serve_live(const std::string& lcm_url, unsigned short port, std::ostream& out);
 
 }  // namespace shipsim::view

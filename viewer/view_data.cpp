@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -210,7 +211,9 @@ LogView read_log_view(const std::string& log_path) {
   view.states = states.size();
   view.wave_components = components;
   std::string& out = view.json;
-  out = "{\"live\":false,\"log\":" + quoted(log_path) + ",\"run\":" + run_json(*info, props);
+  // The log's file name only: a page passed around names no directory of the machine it was made on.
+  out = "{\"live\":false,\"log\":" + quoted(std::filesystem::path(log_path).filename().string()) +
+        ",\"run\":" + run_json(*info, props);
   out += ",\"waves\":[";
   for (std::size_t i = 0; i < waves.size(); ++i) out += (i ? "," : "") + waves[i];
   // States as columns: nine arrays are a third smaller than rows and the page reads them as is.

@@ -349,6 +349,7 @@ function resize() {
 }
 
 function render() {
+  const started = performance.now();
   const s = sampleAt(tNow);
   if (!s || (!run && !props)) return;
   if (!ship.userData.built) { buildHull(); setTitle(); listEvents(); }
@@ -378,6 +379,7 @@ function render() {
     body.dataset.loadMs = String(Math.round(performance.now()));
     body.dataset.ready = '1';
   }
+  body.dataset.renderMs = (performance.now() - started).toFixed(1);  // this frame's cost in the page
   needRender = false;
 }
 
