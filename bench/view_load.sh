@@ -3,7 +3,8 @@
 # 3 s). For the default run (60 s), the default scenario run for an hour, and the irregular beam sea
 # (100 components, Hs 0.6 m as bench/long_run_bench.sh) for an hour: the HTML's size, and in headless
 # chromium (SwiftShader) the median over RUNS loads of the time from navigation start to the data
-# parsed and to the first frame drawn (the page's performance.now()), the cost of one frame, and the
+# parsed and to the first frame drawn (the page's performance.now()), the cost of that first
+# render call (SwiftShader compiles the shaders in it), and the
 # browser's whole wall time (its start included). Ratios are against the default run, measured in
 # the same invocation. Writes docs/results/view_load.md.
 #   bench/view_load.sh [RUNS]
@@ -57,9 +58,10 @@ out="$root/docs/results/view_load.md"
   echo "Written by \`bench/view_load.sh $runs\` (medians of $runs loads in headless chromium $("$chromium" --version 2>/dev/null | awk '{print $2}'),"
   echo "WebGL through SwiftShader, window 1400x800; $(nproc) cores, load average $load_before before and"
   echo "$load_after after: the machine is shared, so the times are upper bounds). Times are the page's own,"
-  echo "from navigation start; \"browser wall\" is the whole headless chromium process, its start included."
+  echo "from navigation start; the first render call includes SwiftShader's shader compilation; \"browser"
+  echo "wall\" is the whole headless chromium process, its start included."
   echo
-  echo "| run | states | file [MB] | data parsed [ms] | first frame [ms] | one frame [ms] | browser wall [s] | first frame / default |"
+  echo "| run | states | file [MB] | data parsed [ms] | first frame [ms] | first frame's render call [ms] | browser wall [s] | first frame / default |"
   echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
   for c in "${cases[@]}"; do
     printf "| %s | %s | %.2f | %s | %s | %s | %.1f | %.2f |\n" "$c" "${states[$c]}" \
