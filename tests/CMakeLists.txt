@@ -39,6 +39,10 @@ target_include_directories(autopilot_test PRIVATE ${PROJECT_SOURCE_DIR}/integrat
 shipsim_unit_test(log_test unit/log_test.cpp)
 target_link_libraries(log_test PRIVATE shipsim_logger)
 
+# The browser view's data and page (viewer/).
+shipsim_unit_test(view_data_test unit/view_data_test.cpp)
+target_link_libraries(view_data_test PRIVATE shipsim_viewer)
+
 # Integration tests of the process network (each in its own network namespace).
 find_program(UNSHARE unshare REQUIRED)
 function(shipsim_net_test name script)
