@@ -9,6 +9,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <shipsim/force_reply_t.hpp>
 #include <shipsim/force_request_t.hpp>
+#include <shipsim/hull_geometry_t.hpp>
 #include <shipsim/hull_properties_t.hpp>
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/wave_field_t.hpp>
@@ -75,7 +76,8 @@ Summary summarize(const std::string& path) {
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
-      solver_stats_t::getHash(), event_t::getHash(),          run_info_t::getHash()};
+      solver_stats_t::getHash(), event_t::getHash(),          run_info_t::getHash(),
+      hull_geometry_t::getHash()};
   for_each_event(path, [&](const RawEvent& e) {
     ++s.messages[e.channel];
     const std::int64_t fp = fingerprint(e.data, e.size);
@@ -92,6 +94,7 @@ Summary summarize(const std::string& path) {
     rudder_cmd_t rc;
     wave_field_t wf;
     hull_properties_t hp;
+    hull_geometry_t hg;
     if (decode(e, ri)) {
       if (!s.run_info) s.run_info = ri;
     } else if (decode(e, st)) {
@@ -119,6 +122,8 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel, wf.seq);
     } else if (decode(e, hp)) {
       seqs.add(e.channel, hp.seq);
+    } else if (decode(e, hg)) {
+      seqs.add(e.channel, hg.seq);
     } else {
       ++s.bad_messages;
     }

@@ -56,16 +56,32 @@ class History {
 void listen_to_run(const std::string& url, History& history, std::atomic<bool>& stop) {
   LcmNode node(url, "shipsim-view");
   std::optional<hull_properties_t> props;
+  std::optional<hull_geometry_t> geometry;
+  std::optional<run_info_t> info;
+  Clock::time_point info_at;
   std::int64_t field_id = -1;
   bool have_run = false;
-  node.subscribe<run_info_t>(channel::kRunInfo, [&](const run_info_t& r) {
-    if (have_run) return;
+  // The run is shown once RUN_INFO and the hull's geometry are in (RUN_INFO comes from the
+  // integrator, the geometry from hull_forces); after 2 s without the geometry, from the hull file.
+  auto show_run = [&](bool wait_for_geometry) {
+    if (have_run || !info || (!geometry && wait_for_geometry)) return;
+    have_run = true;
     try {
-      history.add("{\"run\":" + run_json(r, props) + "}");
-      have_run = true;
+      history.add("{\"run\":" + run_json(*info, props, geometry) + "}");
     } catch (const std::exception& e) {  // e.g. the hull file is not on this machine
       std::cerr << "shipsim-view: warning: cannot show the run's hull: " << e.what() << "\n";
     }
+  };
+  node.subscribe<run_info_t>(channel::kRunInfo, [&](const run_info_t& r) {
+    if (info) return;
+    info = r;
+    info_at = Clock::now();
+    show_run(true);
+  });
+  node.subscribe<hull_geometry_t>(channel::kHullGeometry, [&](const hull_geometry_t& g) {
+    if (geometry) return;
+    geometry = g;
+    show_run(true);
   });
   node.subscribe<hull_properties_t>(channel::kHullProperties, [&](const hull_properties_t& h) {
     if (props) return;  // latched: repeated until the run ends
@@ -85,7 +101,10 @@ void listen_to_run(const std::string& url, History& history, std::atomic<bool>& 
   node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) {
     history.add("{\"event\":" + event_json(e) + "}");
   });
-  while (!stop && !stop_requested()) node.spin_for(0.2);
+  while (!stop && !stop_requested()) {
+    node.spin_for(0.2);
+    if (info && seconds_since(info_at) > 2.0) show_run(false);
+  }
 }
 
 void serve_connection(tcp::socket socket, History& history, const std::atomic<bool>& stop) {

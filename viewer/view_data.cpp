@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "shipsim/config.hpp"
+#include "shipsim/hull_geometry_message.hpp"
+#include "shipsim/hull_mesh.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/json_writer.hpp"
 #include "shipsim/log_reader.hpp"
@@ -66,14 +68,74 @@ const char* event_kind(int kind) {
 
 }  // namespace
 
-std::string run_json(const run_info_t& info, const std::optional<hull_properties_t>& props) {
-  const Config c = Config::from_ini_text(info.config_ini, "RUN_INFO of the log");
-  // The ship exactly as hull_forces loads it for this configuration (mesh about G, body axes).
+namespace {
+
+// The hull as the page draws it: the mesh about G in body axes and the rudder.
+struct Shape {
+  hull::HullMesh mesh;
+  std::string name;
+  double lpp = 0, beam = 0, depth = 0, draft = 0;
+  double rudder_x = 0, rudder_z = 0, rudder_span = 0, rudder_area = 0;  // body axes about G
+};
+
+// From SHIPSIM_HULL_GEOMETRY: the sections the run resampled, meshed as hydrostatics.cpp does
+// (build_mesh, then about G), so the log alone is enough.
+std::optional<Shape> shape_from_geometry(const hull_geometry_t& m, const std::optional<hull_properties_t>& props) {
+  hull::HullGeometry g;
+  Eigen::Vector3d cg;
+  if (!hull::from_message(m, g, cg)) return std::nullopt;
+  Shape s;
+  s.mesh = hull::build_mesh(g);
+  s.mesh.translate(Eigen::Vector3d(cg.x(), 0.0, -cg.z()));
+  s.name = m.hull_name;
+  double x0 = 1e300, x1 = -1e300, y1 = 0, z1 = 0;
+  for (const auto& sec : g.sections) {
+    x0 = std::min(x0, sec.x);
+    x1 = std::max(x1, sec.x);
+    for (const auto& o : sec.points) {
+      y1 = std::max(y1, o.y);
+      z1 = std::max(z1, o.z);
+    }
+  }
+  s.lpp = props ? props->lpp_m : x1 - x0;
+  s.beam = props ? props->beam_m : 2 * y1;
+  s.depth = props ? props->depth_m : z1;
+  s.draft = props ? props->draft_m : 0;
+  s.rudder_x = m.rudder_x_m - cg.x();
+  s.rudder_z = -(m.rudder_z_m - cg.z());
+  s.rudder_span = m.rudder_span_m;
+  s.rudder_area = m.rudder_area_m2;
+  return s;
+}
+
+// From the configuration: the ship exactly as hull_forces loads it (needs the hull file it names).
+Shape shape_from_config(const Config& c, const std::optional<hull_properties_t>& props) {
   hull::HullModel model(c);
   const hull::Hydrostatics& hydro = model.hydrostatics();
-  const hull::HullMesh& mesh = hydro.mesh();
   const hull::HullGeometry& g = hydro.geometry();
   const Eigen::Vector3d cg = hydro.cg();
+  Shape s;
+  s.mesh = hydro.mesh();
+  s.name = props ? props->hull_name : g.name;
+  s.lpp = g.lpp;
+  s.beam = g.beam;
+  s.depth = g.depth;
+  s.draft = props ? props->draft_m : hydro.loading().draft;
+  s.rudder_x = g.rudder.x - cg.x();
+  s.rudder_z = -(g.rudder.z - cg.z());
+  s.rudder_span = c.optional_number("rudder.span_m").value_or(g.rudder.span);
+  s.rudder_area = c.optional_number("rudder.area_m2").value_or(g.rudder.area);
+  return s;
+}
+
+}  // namespace
+
+std::string run_json(const run_info_t& info, const std::optional<hull_properties_t>& props,
+                     const std::optional<hull_geometry_t>& geometry) {
+  const Config c = Config::from_ini_text(info.config_ini, "RUN_INFO of the log");
+  std::optional<Shape> from_log;
+  if (geometry) from_log = shape_from_geometry(*geometry, props);
+  const Shape shape = from_log ? std::move(*from_log) : shape_from_config(c, props);
 
   std::string out = "{\"scenario\":" + quoted(info.scenario);
   out += ",\"description\":" + quoted(c.str("scenario.description"));
@@ -89,29 +151,29 @@ std::string run_json(const run_info_t& info, const std::optional<hull_properties
   put(out, c.number("wave.relative_heading_deg"));
   out += ",\"t_end_s\":";
   put(out, c.number("integrator.t_end"));
-  out += ",\"hull\":{\"name\":" + quoted(props ? props->hull_name : g.name);
-  out += ",\"lpp\":";
-  put(out, g.lpp);
+  out += ",\"hull\":{\"name\":" + quoted(shape.name);
+  out += ",\"source\":\"";
+  out += from_log ? "SHIPSIM_HULL_GEOMETRY" : "RUN_INFO ship.hull";
+  out += "\",\"lpp\":";
+  put(out, shape.lpp);
   out += ",\"beam\":";
-  put(out, g.beam);
+  put(out, shape.beam);
   out += ",\"depth\":";
-  put(out, g.depth);
+  put(out, shape.depth);
   out += ",\"draft\":";
-  put(out, props ? props->draft_m : hydro.loading().draft);
+  put(out, shape.draft);
   // Body axes about G: x forward, y starboard, z down.
-  const double span = c.optional_number("rudder.span_m").value_or(g.rudder.span);
-  const double area = c.optional_number("rudder.area_m2").value_or(g.rudder.area);
   out += ",\"rudder\":{\"x\":";
-  put(out, g.rudder.x - cg.x());
+  put(out, shape.rudder_x);
   out += ",\"z\":";
-  put(out, -(g.rudder.z - cg.z()));
+  put(out, shape.rudder_z);
   out += ",\"span\":";
-  put(out, span);
+  put(out, shape.rudder_span);
   out += ",\"chord\":";
-  put(out, span > 0 ? area / span : 0.0);
+  put(out, shape.rudder_span > 0 ? shape.rudder_area / shape.rudder_span : 0.0);
   out += "},\"vertices\":[";
   bool first = true;
-  for (const Eigen::Vector3d& v : mesh.vertices) {
+  for (const Eigen::Vector3d& v : shape.mesh.vertices) {
     for (int i = 0; i < 3; ++i) {
       if (!first) out += ',';
       first = false;
@@ -122,7 +184,7 @@ std::string run_json(const run_info_t& info, const std::optional<hull_properties
   }
   out += "],\"triangles\":[";
   first = true;
-  for (const auto& t : mesh.triangles) {
+  for (const auto& t : shape.mesh.triangles) {
     for (int i : t) {
       if (!first) out += ',';
       first = false;
@@ -177,6 +239,7 @@ std::string event_json(const event_t& e) {
 LogView read_log_view(const std::string& log_path) {
   std::optional<run_info_t> info;
   std::optional<hull_properties_t> props;
+  std::optional<hull_geometry_t> geometry;
   std::map<std::int64_t, ship_state_t> states;  // by seq: a re-sent state counts once
   std::vector<std::string> waves, events;
   std::int64_t last_field = -1;
@@ -199,6 +262,9 @@ LogView read_log_view(const std::string& log_path) {
     } else if (fp == run_info_t::getHash()) {
       run_info_t r;
       if (!info && decode(e, r)) info = r;
+    } else if (fp == hull_geometry_t::getHash()) {
+      hull_geometry_t g;
+      if (!geometry && decode(e, g)) geometry = g;
     } else if (fp == hull_properties_t::getHash()) {
       hull_properties_t h;
       if (!props && decode(e, h)) props = h;
@@ -213,7 +279,7 @@ LogView read_log_view(const std::string& log_path) {
   std::string& out = view.json;
   // The log's file name only: a page passed around names no directory of the machine it was made on.
   out = "{\"live\":false,\"log\":" + quoted(std::filesystem::path(log_path).filename().string()) +
-        ",\"run\":" + run_json(*info, props);
+        ",\"run\":" + run_json(*info, props, geometry);
   out += ",\"waves\":[";
   for (std::size_t i = 0; i < waves.size(); ++i) out += (i ? "," : "") + waves[i];
   // States as columns: nine arrays are a third smaller than rows and the page reads them as is.

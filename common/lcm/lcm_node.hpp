@@ -27,6 +27,7 @@ namespace shipsim {
 namespace channel {
 inline const std::string kWaveField = "SHIPSIM_WAVE_FIELD";
 inline const std::string kHullProperties = "SHIPSIM_HULL_PROPERTIES";
+inline const std::string kHullGeometry = "SHIPSIM_HULL_GEOMETRY";
 inline const std::string kForceRequest = "SHIPSIM_FORCE_REQUEST";
 inline const std::string kForceReply = "SHIPSIM_FORCE_REPLY";
 inline const std::string kState = "SHIPSIM_STATE";

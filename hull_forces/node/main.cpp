@@ -14,6 +14,7 @@
 #include <shipsim/wave_field_t.hpp>
 
 #include "hull_properties_message.hpp"
+#include "shipsim/hull_geometry_message.hpp"
 #include "lcm_node.hpp"
 #include "shipsim/cli.hpp"
 #include "shipsim/hull_model.hpp"
@@ -163,13 +164,21 @@ int main(int argc, char** argv) {
                                std::to_string(startup) + " s");
     }
     const auto props_msg = to_message(model.properties(), 0);
-    std::int64_t seq = 0;
+    // The sections (about 10 KB): with every HULL_PROPERTIES until the integrator is served, then
+    // with every 10th, so a log (and a viewer that joins late) has them without doubling the traffic.
+    const hull_geometry_t geometry_msg = hull::geometry_message(model, cl.config);
+    std::int64_t seq = 0, geometry_seq = 0;
     auto last = Clock::now() - std::chrono::hours(1);
     while (!stop_requested() && !done) {
       if (seconds_since(last) >= (served ? 1.0 : 0.1)) {
         auto m = props_msg;
         m.seq = seq++;
         node.publish(channel::kHullProperties, m);
+        if (!served || m.seq % 10 == 0) {
+          auto gm = geometry_msg;
+          gm.seq = geometry_seq++;  // numbered on its own, so the log shows no gap
+          node.publish(channel::kHullGeometry, gm);
+        }
         last = Clock::now();
       }
       node.spin_for(0.05);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "hull_properties_message.hpp"
+#include "shipsim/hull_geometry_message.hpp"
 #include "message_recorder.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/cli.hpp"
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
       rec.set_method(settings.method);
       rec.emit(channel::kWaveField, wave_msg);
       rec.emit(channel::kHullProperties, props_msg);
+      rec.emit(channel::kHullGeometry, hull::geometry_message(model, config));
       InProcessForces forces(model);
       InProcessRudder rudder(*law, &rec);
       r = run_simulation(settings, config, props, forces, rudder, rec);

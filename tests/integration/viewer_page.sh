@@ -12,6 +12,8 @@ rc=$?
 check "shipsim-view exit status 0 (was $rc; $(cat "$TMP/view.err"))" [ "$rc" = 0 ]
 check "--json names the states (601)" grep -q '"states":601' "$TMP/view.json"
 check "no .part file left" [ ! -e "$TMP/view.html.part" ]
+check "the log holds the hull's geometry" bash -c "'$BIN/shipsim-log' summary '$TMP/run/run.lcmlog' | grep -q 'SHIPSIM_HULL_GEOMETRY: 1, 0'"
+check "the page's hull comes from the log's geometry" grep -q '"source":"SHIPSIM_HULL_GEOMETRY"' "$TMP/view.html"
 # Self-contained: nothing is fetched (no src=, href= or import of another file).
 check "the page loads no other file" bash -c "! grep -qE '<script[^>]* src=|<link[^>]* href=|import[ (]*\"' '$TMP/view.html'"
 

@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include "shipsim/config.hpp"
+#include "shipsim/hull_geometry_message.hpp"
+#include "shipsim/hull_mesh.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/log_reader.hpp"
 #include "shipsim/page_html.hpp"
@@ -61,7 +63,7 @@ std::string temp_log(const char* name) {
 
 TEST(ViewData, HullIsTheHullLibrarysMeshAboutG) {
   const run_info_t info = default_run_info();
-  const std::string json = view::run_json(info, std::nullopt);
+  const std::string json = view::run_json(info, std::nullopt, std::nullopt);
   const Config c = Config::from_ini_text(info.config_ini, "test");
   hull::HullModel model(c);
   const hull::HullMesh& mesh = model.hydrostatics().mesh();
@@ -80,6 +82,36 @@ TEST(ViewData, HullIsTheHullLibrarysMeshAboutG) {
   // Body z is down from G: the keel (baseline, z_hull = 0) is KG below G.
   EXPECT_NEAR(keel, model.hydrostatics().cg().z(), 1e-3);
   EXPECT_EQ(static_cast<int>(t[3]), mesh.triangles[1][0]);
+}
+
+// The logged geometry gives the same mesh as the hull library, so a log alone is enough: here the
+// configuration names a hull file that does not exist, and the view still has the hull.
+TEST(ViewData, LoggedGeometryIsEnoughAndGivesTheSameMesh) {
+  run_info_t info = default_run_info();
+  const Config c = Config::from_ini_text(info.config_ini, "test");
+  hull::HullModel model(c);
+  const hull_geometry_t msg = hull::geometry_message(model, c);
+  hull::HullGeometry g;
+  Eigen::Vector3d cg;
+  ASSERT_TRUE(hull::from_message(msg, g, cg));
+  hull::HullMesh mesh = hull::build_mesh(g);
+  mesh.translate(Eigen::Vector3d(cg.x(), 0.0, -cg.z()));
+  const hull::HullMesh& used = model.hydrostatics().mesh();
+  ASSERT_EQ(mesh.vertices.size(), used.vertices.size());
+  for (std::size_t i = 0; i < used.vertices.size(); ++i) EXPECT_EQ(mesh.vertices[i], used.vertices[i]) << i;
+  EXPECT_EQ(mesh.triangles, used.triangles);
+  EXPECT_LT(msg.getEncodedSize(), 60 * 1024);  // a routine message (DESIGN.md)
+
+  const std::string missing = "/nonexistent/shipsim_view_test.hull";
+  const std::string key = "hull = ";
+  const std::size_t at = info.config_ini.find("\n" + key);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t eol = info.config_ini.find('\n', at + 1);
+  info.config_ini.replace(at + 1, eol - at - 1, key + missing);
+  EXPECT_THROW(view::run_json(info, std::nullopt, std::nullopt), ConfigError);  // the file is needed
+  const std::string json = view::run_json(info, std::nullopt, msg);              // the log is enough
+  EXPECT_EQ(numbers_after(json, "vertices").size(), 3 * used.vertices.size());
+  EXPECT_NE(json.find("\"source\":\"SHIPSIM_HULL_GEOMETRY\""), std::string::npos);
 }
 
 TEST(ViewData, LogStatesOncePerSeqAndWaveOncePerField) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <shipsim/event_t.hpp>
+#include <shipsim/hull_geometry_t.hpp>
 #include <shipsim/hull_properties_t.hpp>
 #include <shipsim/run_info_t.hpp>
 #include <shipsim/ship_state_t.hpp>
@@ -17,10 +18,13 @@
 
 namespace shipsim::view {
 
-// {"scenario":..,"title":..,"hull":{"vertices":[..],"triangles":[..],..}}: the hull is rebuilt from
-// the RUN_INFO configuration by the hull library, so it is the mesh the run's forces used.
-// Throws ConfigError when the configuration (or the hull file it names) cannot be loaded.
-std::string run_json(const run_info_t& info, const std::optional<hull_properties_t>& props);
+// {"scenario":..,"hull":{"vertices":[..],"triangles":[..],..},..}: the mesh the run's forces used,
+// about G in body axes: built from the logged SHIPSIM_HULL_GEOMETRY (the resampled sections and G)
+// as the hull library builds it, or without one (older logs) rebuilt by the hull library from the
+// RUN_INFO configuration and the hull file it names. Throws ConfigError when the configuration (or,
+// without the geometry, the hull file) cannot be loaded.
+std::string run_json(const run_info_t& info, const std::optional<hull_properties_t>& props,
+                     const std::optional<hull_geometry_t>& geometry);
 // {"t":..,"field_id":..,"ramp_s":..,"a":[..],"w":[..],"k":[..],"dir":[..],"ph":[..]}
 std::string wave_json(const wave_field_t& w);
 // [t, x, y, z, phi, theta, psi, rudder, wave_elevation]
