@@ -10,7 +10,7 @@ import java.util.TreeMap;
 
 public class DecodeLog {
   public static void main(String[] args) throws Exception {
-    String[] names = {"event_t", "force_reply_t", "force_request_t", "hull_properties_t",
+    String[] names = {"event_t", "force_reply_t", "force_request_t", "hull_geometry_t", "hull_properties_t",
                       "run_info_t", "rudder_cmd_t", "ship_state_t", "solver_stats_t", "wave_field_t"};
     Map<Long, Class<?>> byFingerprint = new TreeMap<>();
     for (String n : names) {
