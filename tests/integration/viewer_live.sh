@@ -7,6 +7,9 @@ scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
 url="udpm://239.255.76.67:7721?ttl=0"
 "$BIN/shipsim-view" --live --lcm-url "$url" --port 0 > "$TMP/view.out" 2> "$TMP/view.err" &
 viewer=$!
+browser=
+# Whatever happens below, neither the server nor the browser outlives the test.
+trap 'kill -TERM "$viewer" 2> /dev/null; [ -n "$browser" ] && kill -- -"$browser" 2> /dev/null' EXIT
 for _ in $(seq 100); do grep -q "serving http://127.0.0.1:[0-9]*/" "$TMP/view.out" && break; sleep 0.1; done
 port=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/view.out" | grep -o "[0-9]*/$" | tr -d /)
 check "shipsim-view --live is serving ($(cat "$TMP/view.out" "$TMP/view.err"))" [ -n "$port" ]
