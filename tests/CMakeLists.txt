@@ -39,6 +39,10 @@ target_include_directories(autopilot_test PRIVATE ${PROJECT_SOURCE_DIR}/integrat
 shipsim_unit_test(log_test unit/log_test.cpp)
 target_link_libraries(log_test PRIVATE shipsim_logger)
 
+# The browser view's data and page (viewer/).
+shipsim_unit_test(view_data_test unit/view_data_test.cpp)
+target_link_libraries(view_data_test PRIVATE shipsim_viewer)
+
 # Integration tests of the process network (each in its own network namespace).
 find_program(UNSHARE unshare REQUIRED)
 function(shipsim_net_test name script)
@@ -62,6 +66,10 @@ shipsim_net_test(bad_input bad_input.sh)
 shipsim_net_test(follow follow.sh)
 shipsim_net_test(from_log from_log.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
+# The browser view in headless chromium (skipped, exit 77, where chromium is not installed).
+shipsim_net_test(viewer_page viewer_page.sh)
+shipsim_net_test(viewer_live viewer_live.sh)
+set_tests_properties(viewer_page viewer_live PROPERTIES SKIP_RETURN_CODE 77)
 shipsim_net_test(log_tools log_tools.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
