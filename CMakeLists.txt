@@ -48,6 +48,7 @@ add_subdirectory(hull_forces)
 add_subdirectory(autopilot)
 add_subdirectory(integrator)
 add_subdirectory(logger)
+add_subdirectory(campaign)
 add_subdirectory(bench)
 
 if(SHIPSIM_BUILD_TESTS)

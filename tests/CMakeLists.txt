@@ -117,3 +117,8 @@ if(SHIPSIM_TYPES_JAR)
   shipsim_net_test(lcm_spy lcm_spy.sh)
   set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
 endif()
+
+# Campaigns: plans, seeds, intervals, the crash-safe case store (campaign/); and the tool end to end
+# (with mpirun when MPI was found).
+shipsim_unit_test(campaign_test unit/campaign_test.cpp)
+target_link_libraries(campaign_test PRIVATE shipsim_campaign)

@@ -1,0 +1,227 @@
+#include "shipsim/campaign_case.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hull_properties_message.hpp"
+#include "inprocess.hpp"
+#include "message_recorder.hpp"
+#include "shipsim/autopilot.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/log_reader.hpp"
+#include "shipsim/wave_message.hpp"
+
+namespace shipsim::campaign {
+
+namespace {
+
+// Follows the states of the run for the maxima and the first time the failure criterion is met
+// (each control instant, integrator.output_dt apart), forwarding to a log recorder if there is one.
+class CaseRecorder final : public Recorder {
+ public:
+  CaseRecorder(const Failure& f, double course, Recorder* next)
+      : failure_(f), course_(course), next_(next) {}
+  void run_info(const RunSettings& s, const Config& c) override {
+    if (next_) next_->run_info(s, c);
+  }
+  void state(const StateSample& s) override {
+    if (next_) next_->state(s);
+    const double roll = std::abs(rad2deg(s.y(idx::phi)));
+    const double yaw = std::abs(rad2deg(std::remainder(s.y(idx::psi) - course_, 2 * kPi)));
+    if (std::isfinite(roll) && roll > max_roll) max_roll = roll;
+    if (std::isfinite(yaw) && yaw > max_yaw) max_yaw = yaw;
+    const double v = failure_.kind == Failure::kRoll ? roll : yaw;
+    if (failure_.kind != Failure::kCapsize && !crossed && v > failure_.limit_deg) {
+      crossed = true;
+      crossing_time = s.t;
+    }
+  }
+  void stats(const IntervalStats& s) override {
+    if (next_) next_->stats(s);
+  }
+  void event(const RunEvent& e) override {
+    if (next_) next_->event(e);
+  }
+  double max_roll = 0, max_yaw = 0, crossing_time = 0;
+  bool crossed = false;
+
+ private:
+  Failure failure_;
+  double course_;
+  Recorder* next_;
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == ',' ) c = ';';
+    if (c == '\n' || c == '\r' || c == '"') c = ' ';
+  }
+  return s;
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResult& r) {
+  namespace fs = std::filesystem;
+  const auto conds = conditions(p);
+  const Config config = case_config(p, conds.at(static_cast<std::size_t>(k.condition)), k.seed);
+  const RunSettings settings = RunSettings::from_config(config);
+  hull::HullModel model(config);
+  auto law = autopilot::make_law(config);
+  const wave::WaveField sea = wave::from_config(config);
+  // The sea and the ship go through their messages, as in shipsim-run, so a case is bit-identical
+  // to `shipsim-run` on the same configuration.
+  const auto wave_msg = wave::to_message(sea, 0, 0);
+  wave::WaveField field;
+  wave::from_message(wave_msg, field);
+  model.set_wave_field(field);
+  const auto props_msg = to_message(model.properties(), 0);
+  HullProperties props;
+  from_message(props_msg, props);
+  const double course = deg2rad(config.optional_number("autopilot.heading_deg")
+                                    .value_or(config.number("initial.heading_deg")));
+
+  std::unique_ptr<logs::LogWriter> log;
+  std::unique_ptr<MessageRecorder> msgs;
+  fs::path log_path, tmp_path;
+  if (!log_dir.empty()) {
+    fs::create_directories(log_dir);
+    log_path = fs::path(log_dir) / "run.lcmlog";
+    tmp_path = fs::path(log_dir) / ".run.lcmlog.partial";
+    log = std::make_unique<logs::LogWriter>(tmp_path.string());
+    msgs = std::make_unique<MessageRecorder>(
+        [&](const std::string& ch, const std::vector<std::uint8_t>& b) { log->write(ch, b); },
+        "inproc", config.integer("run.seed"));
+    msgs->set_method(settings.method);
+    msgs->emit(channel::kWaveField, wave_msg);
+    msgs->emit(channel::kHullProperties, props_msg);
+  }
+  CaseRecorder rec(p.failure, course, msgs.get());
+  InProcessForces forces(model);
+  InProcessRudder rudder(*law, msgs.get());
+  const RunResult run = run_simulation(settings, config, props, forces, rudder, rec);
+  if (log) {
+    log.reset();
+    fs::rename(tmp_path, log_path);
+    std::ofstream js(fs::path(log_dir) / "summary.json");
+    logs::write_json(logs::summarize(log_path.string()), js);
+  }
+  r.t_final_s = run.t_final;
+  r.max_abs_roll_deg = rec.max_roll;
+  r.max_yaw_deviation_deg = rec.max_yaw;
+  r.capsized = run.capsized;
+  if (run.exit_code != 0) {
+    r.error = true;
+    r.message = run.error;
+    return;
+  }
+  if (p.failure.kind == Failure::kCapsize) {
+    r.failed = run.capsized;
+    if (r.failed) r.failure_time_s = run.capsize_time;
+  } else {
+    r.failed = rec.crossed;
+    if (r.failed) r.failure_time_s = rec.crossing_time;
+  }
+  r.exposure_s = r.failed ? r.failure_time_s : run.t_final;
+}
+
+}  // namespace
+
+CaseResult run_case(const Plan& p, const Case& k, const std::string& log_dir) {
+  CaseResult r;
+  r.id = k.id;
+  r.condition = k.condition;
+  r.seed_index = k.seed_index;
+  r.seed = k.seed;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run_into(p, k, log_dir, r);
+  } catch (const std::exception& e) {
+    r.error = true;
+    r.failed = false;
+    r.message = e.what();
+  }
+  r.message = one_line(r.message);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::string csv_header(const Plan& p) {
+  std::string h = "# shipsim-campaign cases; plan " + p.file.filename().string() + " fingerprint " +
+                  p.fingerprint + "\ncase_id";
+  for (const auto& a : p.axes) h += "," + a.key;
+  h += ",seed_index,seed,status,failed,failure_time_s,capsized,max_abs_roll_deg,"
+       "max_yaw_deviation_deg,t_final_s,exposure_s,wall_s,message,checksum";
+  return h;
+}
+
+namespace {
+std::string checksum(const std::string& body) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(body)));
+  return buf;
+}
+}  // namespace
+
+std::string csv_row(const Plan& p, const CaseResult& r) {
+  const auto conds = conditions(p);
+  std::ostringstream o;
+  o << r.id;
+  for (const auto& v : conds.at(static_cast<std::size_t>(r.condition)).values) o << ',' << v;
+  o << ',' << r.seed_index << ',' << r.seed << ',' << (r.error ? "error" : "ok") << ','
+    << (r.failed ? 1 : 0) << ',' << num(r.failure_time_s) << ',' << (r.capsized ? 1 : 0) << ','
+    << num(r.max_abs_roll_deg) << ',' << num(r.max_yaw_deviation_deg) << ',' << num(r.t_final_s)
+    << ',' << num(r.exposure_s) << ',' << num(r.wall_s) << ',' << r.message;
+  const std::string body = o.str();
+  return body + "," + checksum(body);
+}
+
+std::optional<CaseResult> parse_csv_row(const Plan& p, const std::string& line) {
+  const auto last = line.rfind(',');
+  if (last == std::string::npos || line.size() - last - 1 != 16) return std::nullopt;
+  const std::string body = line.substr(0, last);
+  if (checksum(body) != line.substr(last + 1)) return std::nullopt;
+  std::vector<std::string> f;
+  std::stringstream ss(body);
+  std::string item;
+  while (std::getline(ss, item, ',')) f.push_back(item);
+  if (!body.empty() && body.back() == ',') f.push_back("");
+  const std::size_t na = p.axes.size();
+  if (f.size() != na + 13) return std::nullopt;
+  auto d = [](const std::string& s) {
+    return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(s.c_str(), nullptr);
+  };
+  CaseResult r;
+  try {
+    r.id = std::stoll(f[0]);
+    const std::size_t b = na + 1;
+    r.seed_index = std::stoi(f[b]);
+    r.seed = std::stoull(f[b + 1]);
+    r.error = f[b + 2] == "error";
+    r.failed = f[b + 3] == "1";
+    r.failure_time_s = d(f[b + 4]);
+    r.capsized = f[b + 5] == "1";
+    r.max_abs_roll_deg = d(f[b + 6]);
+    r.max_yaw_deviation_deg = d(f[b + 7]);
+    r.t_final_s = d(f[b + 8]);
+    r.exposure_s = d(f[b + 9]);
+    r.wall_s = d(f[b + 10]);
+    r.message = f[b + 11];
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (p.seeds < 1 || r.id < 0) return std::nullopt;
+  r.condition = static_cast<int>(r.id / p.seeds);
+  return r;
+}
+
+}  // namespace shipsim::campaign

@@ -1,0 +1,66 @@
+// A campaign's results: the crash-safe, resumable DIR/cases.csv, the per-condition aggregation
+// (DIR/campaign.json) and the plots.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "shipsim/campaign_case.hpp"
+#include "shipsim/campaign_statistics.hpp"
+
+namespace shipsim::campaign {
+
+// DIR/cases.csv, appended one whole row per write(2) and fsync'ed, so a crash leaves at most one
+// torn last row. Opening an existing file checks that the same plan wrote it (the fingerprint),
+// checks every row's checksum, and cuts a torn last row off; the cases recorded are then skipped.
+class CaseStore {
+ public:
+  CaseStore(const std::filesystem::path& dir, const Plan& p);  // throws ConfigError
+  ~CaseStore();
+  CaseStore(const CaseStore&) = delete;
+  CaseStore& operator=(const CaseStore&) = delete;
+
+  const std::map<std::int64_t, CaseResult>& recorded() const { return recorded_; }
+  bool has(std::int64_t id) const { return recorded_.count(id) > 0; }
+  int dropped_torn_rows() const { return dropped_; }
+  void append(const CaseResult& r);  // thread-safe
+  std::filesystem::path path() const { return path_; }
+
+ private:
+  const Plan& plan_;
+  std::filesystem::path path_;
+  int fd_ = -1;
+  int dropped_ = 0;
+  std::map<std::int64_t, CaseResult> recorded_;
+  std::mutex mutex_;
+};
+
+struct ConditionSummary {
+  Condition condition;
+  std::int64_t runs = 0, failures = 0, errors = 0;
+  double probability = 0;  // failures / runs (NaN without runs)
+  Interval probability_ci;  // Clopper–Pearson 95 %
+  double exposure_h = 0;    // simulated hours at risk
+  double rate_per_h = 0;    // failures / exposure_h
+  Interval rate_ci_per_h;   // exact Poisson 95 %
+};
+
+std::vector<ConditionSummary> summarize(const Plan& p, const std::map<std::int64_t, CaseResult>& r);
+
+// campaign.json: the plan and, per condition, the counts and the intervals. No wall times, so it
+// is the same file whatever ran the cases.
+void write_campaign_json(const Plan& p, const std::vector<ConditionSummary>& s,
+                         std::int64_t cases_total, std::ostream& out);
+
+// DIR/plots/: a polar plot of the failure probability over heading (angle) and speed (radius) for
+// each sea state, and the probability against Hs, via gnuplot. Returns the PNGs written (none
+// without gnuplot, or when the plan has no heading / Hs axis).
+std::vector<std::filesystem::path> write_plots(const Plan& p, const std::vector<ConditionSummary>& s,
+                                               const std::filesystem::path& dir);
+
+}  // namespace shipsim::campaign
