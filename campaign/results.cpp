@@ -1,6 +1,7 @@
 #include "shipsim/campaign_results.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,6 +26,26 @@ namespace fs = std::filesystem;
 CaseStore::CaseStore(const fs::path& dir, const Plan& p) : plan_(p), path_(dir / "cases.csv") {
   fs::create_directories(dir);
   const std::string header = csv_header(p);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path_.string() + ": " + std::strerror(errno));
+  // One campaign at a time per folder: a second writer would interleave rows and repeat cases.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw ConfigError(path_.string() + ": in use by another shipsim-campaign (locked); wait for it "
+                      "or use another --out DIR");
+  }
+  try {
+    load_existing(header);
+  } catch (...) {
+    ::close(fd_);  // the destructor does not run when the constructor throws
+    fd_ = -1;
+    throw;
+  }
+}
+
+void CaseStore::load_existing(const std::string& header) {
+  const Plan& p = plan_;
   std::string text;
   if (fs::exists(path_)) {
     std::ifstream in(path_, std::ios::binary);
@@ -69,8 +90,6 @@ CaseStore::CaseStore(const fs::path& dir, const Plan& p) : plan_(p), path_(dir /
       good_end = pos;
     }
   }
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error(path_.string() + ": " + std::strerror(errno));
   if (text.empty()) {
     const std::string h = header + "\n";
     if (::write(fd_, h.data(), h.size()) != static_cast<ssize_t>(h.size()) || ::fsync(fd_) != 0) {

@@ -122,3 +122,7 @@ endif()
 # (with mpirun when MPI was found).
 shipsim_unit_test(campaign_test unit/campaign_test.cpp)
 target_link_libraries(campaign_test PRIVATE shipsim_campaign)
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/campaign.sh)
+set_tests_properties(campaign PROPERTIES
+  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  TIMEOUT 300 RUN_SERIAL TRUE)

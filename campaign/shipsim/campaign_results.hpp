@@ -32,6 +32,7 @@ class CaseStore {
   std::filesystem::path path() const { return path_; }
 
  private:
+  void load_existing(const std::string& header);
   const Plan& plan_;
   std::filesystem::path path_;
   int fd_ = -1;

@@ -254,8 +254,16 @@ int main(int argc, char** argv) {
     for (;;) {
       const auto t_ask = Clock::now();
       MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kTagRequest, MPI_COMM_WORLD);
+      // Wait without spinning (a blocking MPI_Recv busy-polls in Open MPI, taking a core from
+      // the ranks that compute when ranks share cores).
       std::int64_t id = -1;
-      MPI_Recv(&id, 1, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Request req;
+      MPI_Irecv(&id, 1, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, &req);
+      for (int done = 0;;) {
+        MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+        if (done) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
       wait += seconds_since(t_ask);
       ++requests;
       if (id < 0) break;
