@@ -11,3 +11,8 @@ target_compile_definitions(shipsim-force-bench PRIVATE SHIPSIM_SOURCE_DIR="${PRO
 # (bench/work_precision.sh writes docs/results/work_precision.md).
 add_executable(shipsim-work-precision work_precision.cpp)
 target_link_libraries(shipsim-work-precision PRIVATE shipsim_integrator shipsim_hull shipsim_warnings)
+
+# The campaign scaling estimate to 1,000 ranks from measured case times and scheduler costs
+# (bench/campaign_bench.sh writes docs/results/campaign_scaling.md).
+add_executable(shipsim-campaign-model campaign_scaling_model.cpp)
+target_link_libraries(shipsim-campaign-model PRIVATE shipsim_warnings)

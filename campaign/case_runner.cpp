@@ -1,6 +1,7 @@
 #include "shipsim/campaign_case.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -143,6 +144,8 @@ CaseResult run_case(const Plan& p, const Case& k, const std::string& log_dir) {
   r.seed_index = k.seed_index;
   r.seed = k.seed;
   const auto t0 = std::chrono::steady_clock::now();
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   try {
     run_into(p, k, log_dir, r);
   } catch (const std::exception& e) {
@@ -152,6 +155,8 @@ CaseResult run_case(const Plan& p, const Case& k, const std::string& log_dir) {
   }
   r.message = one_line(r.message);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  r.cpu_s = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   return r;
 }
 
@@ -160,7 +165,7 @@ std::string csv_header(const Plan& p) {
                   p.fingerprint + "\ncase_id";
   for (const auto& a : p.axes) h += "," + a.key;
   h += ",seed_index,seed,status,failed,failure_time_s,capsized,max_abs_roll_deg,"
-       "max_yaw_deviation_deg,t_final_s,exposure_s,wall_s,message,checksum";
+       "max_yaw_deviation_deg,t_final_s,exposure_s,message,wall_s,cpu_s,checksum";
   return h;
 }
 
@@ -180,7 +185,7 @@ std::string csv_row(const Plan& p, const CaseResult& r) {
   o << ',' << r.seed_index << ',' << r.seed << ',' << (r.error ? "error" : "ok") << ','
     << (r.failed ? 1 : 0) << ',' << num(r.failure_time_s) << ',' << (r.capsized ? 1 : 0) << ','
     << num(r.max_abs_roll_deg) << ',' << num(r.max_yaw_deviation_deg) << ',' << num(r.t_final_s)
-    << ',' << num(r.exposure_s) << ',' << num(r.wall_s) << ',' << r.message;
+    << ',' << num(r.exposure_s) << ',' << r.message << ',' << num(r.wall_s) << ',' << num(r.cpu_s);
   const std::string body = o.str();
   return body + "," + checksum(body);
 }
@@ -196,7 +201,7 @@ std::optional<CaseResult> parse_csv_row(const Plan& p, const std::string& line) 
   while (std::getline(ss, item, ',')) f.push_back(item);
   if (!body.empty() && body.back() == ',') f.push_back("");
   const std::size_t na = p.axes.size();
-  if (f.size() != na + 13) return std::nullopt;
+  if (f.size() != na + 14) return std::nullopt;
   auto d = [](const std::string& s) {
     return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(s.c_str(), nullptr);
   };
@@ -214,8 +219,9 @@ std::optional<CaseResult> parse_csv_row(const Plan& p, const std::string& line) 
     r.max_yaw_deviation_deg = d(f[b + 7]);
     r.t_final_s = d(f[b + 8]);
     r.exposure_s = d(f[b + 9]);
-    r.wall_s = d(f[b + 10]);
-    r.message = f[b + 11];
+    r.message = f[b + 10];
+    r.wall_s = d(f[b + 11]);
+    r.cpu_s = d(f[b + 12]);
   } catch (const std::exception&) {
     return std::nullopt;
   }

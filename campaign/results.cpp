@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -103,19 +105,35 @@ void CaseStore::load_existing(const std::string& header) {
 }
 
 CaseStore::~CaseStore() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) {
+    ::fsync(fd_);
+    ::close(fd_);
+  }
 }
 
 void CaseStore::append(const CaseResult& r) {
   const std::string line = csv_row(plan_, r) + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   if (recorded_.count(r.id)) return;
-  // One write(2) per row with O_APPEND, then fsync: a crash leaves whole rows and at most one torn
-  // last row, which the next open cuts off.
-  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()) || ::fsync(fd_) != 0) {
+  const auto t0 = std::chrono::steady_clock::now();
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+  // One write(2) per row with O_APPEND: once it returns, the row survives the death of this
+  // process (it is in the kernel's page cache), and a crash mid-write leaves at most one torn
+  // last row, which the next open cuts off. fsync, which only matters if the machine itself goes
+  // down, is grouped: at most once a second (it costs 5-50 ms here, so a per-row fsync would
+  // cap a single writer at a few tens of rows a second) and at the end.
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
     throw std::runtime_error(path_.string() + ": cannot append: " + std::strerror(errno));
   }
+  if (t0 - last_sync_ > std::chrono::seconds(1)) {
+    if (::fsync(fd_) != 0) throw std::runtime_error(path_.string() + ": fsync: " + std::strerror(errno));
+    last_sync_ = std::chrono::steady_clock::now();
+  }
   recorded_.emplace(r.id, r);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  append_s_ += static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
+  ++appended_;
 }
 
 std::vector<ConditionSummary> summarize(const Plan& p, const std::map<std::int64_t, CaseResult>& rs) {

@@ -24,7 +24,8 @@ struct CaseResult {
   double max_abs_roll_deg = 0, max_yaw_deviation_deg = 0;
   double t_final_s = 0;
   double exposure_s = 0;    // simulated time at risk: up to the failure, else to the end
-  double wall_s = 0;        // not part of the result proper (differs run to run)
+  double wall_s = 0;        // wall and CPU time of the case: not part of the result proper
+  double cpu_s = 0;         // (they differ run to run)
 };
 
 // Runs the case. Never throws for a case's own trouble: it comes back with error set. With

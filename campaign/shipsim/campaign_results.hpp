@@ -2,6 +2,7 @@
 // (DIR/campaign.json) and the plots.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -15,8 +16,8 @@
 
 namespace shipsim::campaign {
 
-// DIR/cases.csv, appended one whole row per write(2) and fsync'ed, so a crash leaves at most one
-// torn last row. Opening an existing file checks that the same plan wrote it (the fingerprint),
+// DIR/cases.csv, appended one whole row per write(2) (fsync'ed at most once a second), so a crash
+// leaves at most one torn last row. Opening an existing file checks that the same plan wrote it (the fingerprint),
 // checks every row's checksum, and cuts a torn last row off; the cases recorded are then skipped.
 class CaseStore {
  public:
@@ -30,6 +31,9 @@ class CaseStore {
   int dropped_torn_rows() const { return dropped_; }
   void append(const CaseResult& r);  // thread-safe
   std::filesystem::path path() const { return path_; }
+  // CPU time spent appending (write, grouped fsync) and rows appended: the writer's cost.
+  double append_seconds() const { return append_s_; }
+  std::int64_t appended() const { return appended_; }
 
  private:
   void load_existing(const std::string& header);
@@ -37,6 +41,9 @@ class CaseStore {
   std::filesystem::path path_;
   int fd_ = -1;
   int dropped_ = 0;
+  double append_s_ = 0;
+  std::chrono::steady_clock::time_point last_sync_{};
+  std::int64_t appended_ = 0;
   std::map<std::int64_t, CaseResult> recorded_;
   std::mutex mutex_;
 };

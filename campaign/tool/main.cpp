@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -56,6 +57,13 @@ int env_rank() {
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+// CPU time of the calling thread: the scheduler's own costs, measured so that other work sharing
+// the cores does not inflate them.
+double thread_cpu_s() {
+  timespec c{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
+  return static_cast<double>(c.tv_sec) + 1e-9 * static_cast<double>(c.tv_nsec);
 }
 
 // The progress line on stderr: rewritten in place on a terminal, a line every few seconds
@@ -112,6 +120,11 @@ struct Timing {
   std::int64_t requests = 0;  // remote requests answered
   std::int64_t cases = 0;
   std::vector<std::int64_t> cases_by_rank;  // [0]: rank 0's local threads
+  double cpu_s = 0;       // summed over cases: their CPU time
+  double dispatch_s = 0;  // rank 0 handling remote requests (receive, record, answer), wall
+  double dispatch_cpu_s = 0;  // the same, rank 0's CPU time
+  double append_s = 0;    // of which, or by local threads: appending rows (write + fsync)
+  std::int64_t appended = 0;
 };
 
 // The work queue shared by the local threads (and, under MPI, rank 0's dispatcher).
@@ -146,6 +159,11 @@ void write_timing(const fs::path& dir, const Timing& t, int workers) {
     j.key("idle_fraction").value(workers > 0 && t.wall_s > 0 ? 1 - t.busy_s / (workers * t.wall_s) : 0.0);
     j.key("remote_requests").value(t.requests);
     j.key("scheduler_wait_per_request_s").value(t.requests > 0 ? t.wait_s / static_cast<double>(t.requests) : 0.0);
+    j.key("cpu_s").value(t.cpu_s);
+    j.key("cores_obtained").value(t.wall_s > 0 ? t.cpu_s / t.wall_s : 0.0);
+    j.key("dispatch_cpu_s_per_request").value(t.requests > 0 ? t.dispatch_cpu_s / static_cast<double>(t.requests) : 0.0);
+    j.key("dispatch_s_per_request").value(t.requests > 0 ? t.dispatch_s / static_cast<double>(t.requests) : 0.0);
+    j.key("append_s_per_row").value(t.appended > 0 ? t.append_s / static_cast<double>(t.appended) : 0.0);
     j.key("cases_by_rank").begin_array();
     for (auto n : t.cases_by_rank) j.value(n);
     j.end_array();
@@ -316,6 +334,7 @@ int main(int argc, char** argv) {
           progress.add(r);
           std::lock_guard<std::mutex> lock(timing_mutex);
           timing.busy_s += r.wall_s;
+          timing.cpu_s += r.cpu_s;
           ++timing.cases;
           ++timing.cases_by_rank[0];
         }
@@ -328,7 +347,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < threads; ++i) pool.emplace_back(local_worker);
 #ifdef SHIPSIM_HAVE_MPI
     if (size > 1) {
-      // The dispatcher polls (MPI_Iprobe and a 0.5 ms sleep) instead of blocking in MPI_Recv,
+      // The dispatcher polls (MPI_Iprobe and a 1 ms sleep when nothing is waiting) instead of blocking in MPI_Recv,
       // which spins in Open MPI and would take the core the local worker thread needs.
       int active = size - 1;
       std::vector<char> buf;
@@ -337,9 +356,11 @@ int main(int argc, char** argv) {
         MPI_Status st;
         MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st);
         if (!flag) {
-          std::this_thread::sleep_for(std::chrono::microseconds(500));
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
+        const auto t_req = Clock::now();
+        const double c_req = thread_cpu_s();
         int len = 0;
         MPI_Get_count(&st, MPI_CHAR, &len);
         buf.resize(static_cast<std::size_t>(len) + 1);
@@ -352,11 +373,14 @@ int main(int argc, char** argv) {
           progress.add(*r);
           std::lock_guard<std::mutex> lock(timing_mutex);
           timing.busy_s += r->wall_s;
+          timing.cpu_s += r->cpu_s;
           ++timing.cases;
           ++timing.cases_by_rank[static_cast<std::size_t>(st.MPI_SOURCE)];
         }
         const std::int64_t id = queue.take();
         MPI_Send(&id, 1, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+        timing.dispatch_s += seconds_since(t_req);
+        timing.dispatch_cpu_s += thread_cpu_s() - c_req;
         if (id < 0) --active;
       }
       for (int src = 1; src < size; ++src) {
@@ -369,6 +393,10 @@ int main(int argc, char** argv) {
 #endif
     for (auto& t : pool) t.join();
     timing.wall_s = seconds_since(t0);
+    if (store) {
+      timing.append_s = store->append_seconds();
+      timing.appended = store->appended();
+    }
     if (!open_error.empty()) throw ConfigError(open_error);
     if (worker_error) std::rethrow_exception(worker_error);
     progress.finish();

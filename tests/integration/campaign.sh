@@ -19,7 +19,7 @@ check() {
   shift
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what" >&2; fi
 }
-# The deterministic columns of cases.csv, sorted by case id: all but wall_s and the checksum.
+# The deterministic columns of cases.csv, sorted by case id: all but wall_s, cpu_s and the checksum.
 results() { tail -n +3 "$1/cases.csv" | awk -F, -v OFS=, '{NF -= 3; print}' | sort -t, -k1,1n; }
 # Open MPI refuses root without these; two ranks on two (shared) cores may need --oversubscribe.
 MPIRUN=()
