@@ -96,6 +96,8 @@ void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResu
   fs::path log_path, tmp_path;
   if (!log_dir.empty()) {
     fs::create_directories(log_dir);
+    // The case's whole configuration: `shipsim-run --config DIR/scenario.ini` reruns it.
+    std::ofstream(fs::path(log_dir) / "scenario.ini") << config.to_ini();
     log_path = fs::path(log_dir) / "run.lcmlog";
     tmp_path = fs::path(log_dir) / ".run.lcmlog.partial";
     log = std::make_unique<logs::LogWriter>(tmp_path.string());

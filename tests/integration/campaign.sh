@@ -121,5 +121,20 @@ check "--case: log and summary written" [ -s "$TMP/case13/run.lcmlog" -a -s "$TM
 check "--case: the same row as in the campaign" \
   [ "$(tail -1 "$TMP/case13.out" | awk -F, -v OFS=, '{NF -= 3; print}')" = "$(results "$TMP/one" | sed -n 14p)" ]
 
+# ... and the same run as shipsim-run on the case's configuration (the same libraries): the
+# summaries agree in everything but the wall time.
+(cd "$TMP" && "$BIN/shipsim-run" --config "$TMP/case13/scenario.ini" --out "$TMP/case13-run" > /dev/null 2>&1)
+strip_wall() { sed -E 's/"(wall_s|realtime_factor)":[^,}]*//g' "$1"; }
+check "--case: the same summary as shipsim-run on its scenario.ini" \
+  cmp -s <(strip_wall "$TMP/case13/summary.json") <(strip_wall "$TMP/case13-run/summary.json")
+
+# 6. The Slurm batch script outside Slurm (mpirun over the local cores) on the finished campaign:
+# it validates the plan, resumes, and finds nothing left to run.
+if [ ${#MPIRUN[@]} -gt 0 ]; then
+  bash "$ROOT/scripts/slurm/campaign.sbatch" "$PLAN" "$TMP/one" > "$TMP/sbatch.out" 2>&1
+  check "campaign.sbatch outside Slurm: exit 0 ($(tail -1 "$TMP/sbatch.out"))" [ $? = 0 ]
+  check "campaign.sbatch: nothing run twice" [ "$(tail -n +3 "$TMP/one/cases.csv" | wc -l)" = 16 ]
+fi
+
 echo "campaign: $passed passed, $failed failed"
 [ "$failed" = 0 ]
