@@ -60,7 +60,7 @@ double seconds_since(Clock::time_point t) {
 }
 // CPU time of the calling thread: the scheduler's own costs, measured so that other work sharing
 // the cores does not inflate them.
-double thread_cpu_s() {
+[[maybe_unused]] double thread_cpu_s() {
   timespec c{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
   return static_cast<double>(c.tv_sec) + 1e-9 * static_cast<double>(c.tv_nsec);
@@ -242,7 +242,8 @@ int main(int argc, char** argv) {
     return r.error ? 1 : 0;
   }
 
-  int rank = 0, size = 1;
+  [[maybe_unused]] int rank = 0;
+  int size = 1;
 #ifdef SHIPSIM_HAVE_MPI
   if (under_mpi) {
     int provided = 0;
