@@ -126,3 +126,8 @@ add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/camp
 set_tests_properties(campaign PROPERTIES
   ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
   TIMEOUT 300 RUN_SERIAL TRUE)
+# scripts/slurm/campaign.sbatch under a real one-node Slurm started by the test (skips without it).
+add_test(NAME slurm_campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_campaign.sh)
+set_tests_properties(slurm_campaign PROPERTIES
+  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  TIMEOUT 300 RUN_SERIAL TRUE)
