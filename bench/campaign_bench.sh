@@ -123,6 +123,8 @@ transport=$([ ${#mpi[@]} -gt 0 ] && echo "mpirun -n N (Open MPI, --bind-to none)
   echo "Cores the runs obtained (the cases' CPU time over the wall time; below the rank count when other work shares"
   echo "the cores): $(printf '%.2f' "$cores1") with 1 rank, $(printf '%.2f' "$cores2") with 2. Cases per hour per core obtained, 2 ranks"
   echo "over 1: ${per_core} (1.0 = the scheduler loses nothing; the wall-clock speed-up reaches 1.8x only when 2 cores are free)."
+  echo "On 2 free cores the measured idle fraction and wait per case give 2 (1 - idle) / (1 + wait / mean case time) ="
+  echo "$(awk -v i="$idle2" -v w="$wait2" -v m="$mean_cpu" 'BEGIN { printf "%.2f", 2 * (1 - i) / (1 + w / m) }')x (the wait measured here includes the time the loaded machine took to schedule rank 0)."
   echo
   echo "## Scheduler overhead and load balance (2 ranks, medians)"
   echo

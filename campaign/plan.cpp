@@ -91,7 +91,7 @@ std::uint64_t derive_seed(const std::string& condition_key, int seed_index) {
   return z & ((1ULL << 53) - 1);
 }
 
-Plan Plan::load(const fs::path& file) {
+Plan Plan::load(const fs::path& file, const fs::path& scenario) {
   Plan p;
   p.file = file;
   const std::string name = file.string();
@@ -259,6 +259,13 @@ Plan Plan::load(const fs::path& file) {
       if (k == key) throw ConfigError(where + ": " + key + " is both an axis and in [set]");
     }
     p.axes.push_back(std::move(a));
+  }
+  if (!scenario.empty()) {
+    if (!fs::is_regular_file(scenario)) {
+      throw ConfigError("--scenario " + scenario.string() + ": no such file (expected the base scenario)");
+    }
+    p.scenario = fs::absolute(scenario);
+    have_scenario = true;
   }
   if (!have_scenario) throw ConfigError(name + ": [campaign] scenario is missing (expected the base scenario file)");
   if (!have_seeds) throw ConfigError(name + ": [campaign] seeds is missing (expected a whole number >= 1)");

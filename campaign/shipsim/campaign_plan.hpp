@@ -37,7 +37,9 @@ struct Plan {
   std::vector<std::pair<std::string, std::string>> set;  // key, value (paths made absolute)
   std::string fingerprint;  // hex hash of everything that decides the cases' results
 
-  static Plan load(const std::filesystem::path& file);  // throws ConfigError
+  // Throws ConfigError. `scenario`, if given, replaces [campaign] scenario (the tools'
+  // --scenario/--config; relative to the working folder).
+  static Plan load(const std::filesystem::path& file, const std::filesystem::path& scenario = {});
 };
 
 // One condition: a value for each axis (index into each axis' values).

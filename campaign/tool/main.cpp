@@ -136,6 +136,10 @@ class Queue {
     if (next_ >= ids_.size() || static_cast<std::int64_t>(next_) >= max_) return -1;
     return ids_[next_++];
   }
+  void stop() {
+    std::lock_guard<std::mutex> lock(m_);
+    max_ = 0;
+  }
 
  private:
   std::mutex m_;
@@ -180,7 +184,7 @@ int main(int argc, char** argv) {
   namespace po = boost::program_options;
   const bool under_mpi = launched_by_mpi();
   const bool speaker = env_rank() == 0;  // before MPI_Init: only rank 0 reports a bad plan
-  std::string plan_file, out_dir;
+  std::string plan_file, out_dir, scenario_file;
   std::int64_t case_id = -1, max_cases = -1;
   int threads = 0;
   po::options_description opts("shipsim-campaign options");
@@ -188,6 +192,9 @@ int main(int argc, char** argv) {
       ("help,h", "print this help and exit")
       ("plan", po::value<std::string>(&plan_file), "campaign plan (INI: [campaign], [axes], [set])")
       ("out", po::value<std::string>(&out_dir), "output folder (cases.csv, campaign.json, plots/)")
+      ("scenario", po::value<std::string>(&scenario_file),
+       "base scenario instead of the plan's [campaign] scenario")
+      ("config", po::value<std::string>(&scenario_file), "alias of --scenario")
       ("json", "print campaign.json on stdout at the end")
       ("case", po::value<std::int64_t>(&case_id), "run this one case alone, writing its full log to --out")
       ("threads", po::value<int>(&threads),
@@ -224,7 +231,7 @@ int main(int argc, char** argv) {
   Plan plan;
   std::vector<Case> all;
   try {
-    plan = Plan::load(plan_file);
+    plan = Plan::load(plan_file, scenario_file);
     all = cases(plan);
     if (case_id >= 0 && case_id >= static_cast<std::int64_t>(all.size())) {
       throw ConfigError("--case " + std::to_string(case_id) + ": expected a case id 0 to " +
@@ -352,37 +359,47 @@ int main(int argc, char** argv) {
       // which spins in Open MPI and would take the core the local worker thread needs.
       int active = size - 1;
       std::vector<char> buf;
-      while (active > 0) {
-        int flag = 0;
-        MPI_Status st;
-        MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st);
-        if (!flag) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(1));
-          continue;
+      try {
+        while (active > 0) {
+          int flag = 0;
+          MPI_Status st;
+          MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st);
+          if (!flag) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            continue;
+          }
+          const auto t_req = Clock::now();
+          const double c_req = thread_cpu_s();
+          int len = 0;
+          MPI_Get_count(&st, MPI_CHAR, &len);
+          buf.resize(static_cast<std::size_t>(len) + 1);
+          MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          if (len > 0) {
+            const std::string row(buf.data(), static_cast<std::size_t>(len));
+            const auto r = parse_csv_row(plan, row);
+            if (!r) throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " sent a damaged row");
+            store->append(*r);
+            progress.add(*r);
+            std::lock_guard<std::mutex> lock(timing_mutex);
+            timing.busy_s += r->wall_s;
+            timing.cpu_s += r->cpu_s;
+            ++timing.cases;
+            ++timing.cases_by_rank[static_cast<std::size_t>(st.MPI_SOURCE)];
+          }
+          const std::int64_t id = queue.take();
+          MPI_Send(&id, 1, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+          timing.dispatch_s += seconds_since(t_req);
+          timing.dispatch_cpu_s += thread_cpu_s() - c_req;
+          if (id < 0) --active;
         }
-        const auto t_req = Clock::now();
-        const double c_req = thread_cpu_s();
-        int len = 0;
-        MPI_Get_count(&st, MPI_CHAR, &len);
-        buf.resize(static_cast<std::size_t>(len) + 1);
-        MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (len > 0) {
-          const std::string row(buf.data(), static_cast<std::size_t>(len));
-          const auto r = parse_csv_row(plan, row);
-          if (!r) throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " sent a damaged row");
-          store->append(*r);
-          progress.add(*r);
-          std::lock_guard<std::mutex> lock(timing_mutex);
-          timing.busy_s += r->wall_s;
-          timing.cpu_s += r->cpu_s;
-          ++timing.cases;
-          ++timing.cases_by_rank[static_cast<std::size_t>(st.MPI_SOURCE)];
-        }
-        const std::int64_t id = queue.take();
-        MPI_Send(&id, 1, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-        timing.dispatch_s += seconds_since(t_req);
-        timing.dispatch_cpu_s += thread_cpu_s() - c_req;
-        if (id < 0) --active;
+      } catch (const std::exception& e) {
+        // Rank 0 cannot go on recording (a write error, a damaged message): what is recorded
+        // stays in cases.csv; the local threads finish their case, then every rank stops (the
+        // others wait for answers that would never come).
+        queue.stop();
+        for (auto& t : pool) t.join();
+        std::cerr << kProg << ": error: " << e.what() << "; stopping every rank (rerun resumes)\n";
+        MPI_Abort(MPI_COMM_WORLD, 1);
       }
       for (int src = 1; src < size; ++src) {
         double stats[3];

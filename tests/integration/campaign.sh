@@ -128,6 +128,13 @@ strip_wall() { sed -E 's/"(wall_s|realtime_factor)":[^,}]*//g' "$1"; }
 check "--case: the same summary as shipsim-run on its scenario.ini" \
   cmp -s <(strip_wall "$TMP/case13/summary.json") <(strip_wall "$TMP/case13-run/summary.json")
 
+# --scenario (alias --config) names the base scenario instead of the plan: the same file as the
+# plan's is the same campaign (nothing left to run); a missing one is one line, exit 2.
+"$CAMPAIGN" --plan "$PLAN" --config "$ROOT/scenarios/beam_sea_irregular.ini" --out "$TMP/one" --quiet > /dev/null 2>&1
+check "--config the plan's own scenario: exit 0, nothing rerun" [ $? = 0 -a "$(tail -n +3 "$TMP/one/cases.csv" | wc -l)" = 16 ]
+"$CAMPAIGN" --plan "$PLAN" --scenario "$TMP/nothing.ini" --out "$TMP/one" > /dev/null 2> "$TMP/err"
+check "--scenario missing: exit 2, one line" [ $? = 2 -a "$(wc -l < "$TMP/err")" = 1 ]
+
 # 6. The Slurm batch script outside Slurm (mpirun over the local cores) on the finished campaign:
 # it validates the plan, resumes, and finds nothing left to run.
 if [ ${#MPIRUN[@]} -gt 0 ]; then
