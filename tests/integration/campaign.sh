@@ -26,12 +26,18 @@ MPIRUN=()
 if command -v mpirun > /dev/null && ldd "$CAMPAIGN" | grep -q libmpi; then
   MPIRUN=(mpirun --oversubscribe)
   [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
+  # Open MPI 4 does not free its own allocations at MPI_Finalize (about 120 kB, measured with a
+  # bare MPI_Init/MPI_Finalize program under ASan), many in components it has dlclose'd, which a
+  # suppression cannot name. So runs under mpirun do not check leaks; the thread-mode and --case
+  # runs below still do, on the same code.
+  export MPI_ASAN="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+  MPIRUN+=(-x ASAN_OPTIONS)
 fi
 on_ranks() {  # on_ranks N ARGS...: N ranks under mpirun, else N threads
   local n=$1
   shift
   if [ ${#MPIRUN[@]} -gt 0 ]; then
-    "${MPIRUN[@]}" -n "$n" "$CAMPAIGN" --threads 1 "$@"
+    ASAN_OPTIONS="$MPI_ASAN" "${MPIRUN[@]}" -n "$n" "$CAMPAIGN" --threads 1 "$@"
   else
     "$CAMPAIGN" --threads "$n" "$@"
   fi
@@ -138,7 +144,7 @@ check "--scenario missing: exit 2, one line" [ $? = 2 -a "$(wc -l < "$TMP/err")"
 # 6. The Slurm batch script outside Slurm (mpirun over the local cores) on the finished campaign:
 # it validates the plan, resumes, and finds nothing left to run.
 if [ ${#MPIRUN[@]} -gt 0 ]; then
-  bash "$ROOT/scripts/slurm/campaign.sbatch" "$PLAN" "$TMP/one" > "$TMP/sbatch.out" 2>&1
+  ASAN_OPTIONS="$MPI_ASAN" bash "$ROOT/scripts/slurm/campaign.sbatch" "$PLAN" "$TMP/one" > "$TMP/sbatch.out" 2>&1
   check "campaign.sbatch outside Slurm: exit 0 ($(tail -1 "$TMP/sbatch.out"))" [ $? = 0 ]
   check "campaign.sbatch: nothing run twice" [ "$(tail -n +3 "$TMP/one/cases.csv" | wc -l)" = 16 ]
 fi

@@ -58,7 +58,9 @@ if [ $ok = 0 ]; then
   echo "slurm_campaign: FAILED: the node did not come up"; tail -5 "$TMP/slurmctld.log" "$TMP/slurmd.log"; exit 1
 fi
 cd "$ROOT"
-SHIPSIM_BIN_DIR="$BIN" timeout 240 sbatch --wait -N 1 -n 2 -t 5 -o "$TMP/job.out" \
+# Open MPI does not free its own allocations at MPI_Finalize (see tests/integration/campaign.sh):
+# no leak check for the ranks in an ASan build.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" SHIPSIM_BIN_DIR="$BIN" timeout 240 sbatch --wait -N 1 -n 2 -t 5 -o "$TMP/job.out" \
   scripts/slurm/campaign.sbatch tests/campaign/small.ini "$TMP/out" > "$TMP/sbatch.out" 2>&1
 rc=$?
 failed=0
