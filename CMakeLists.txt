@@ -49,6 +49,7 @@ add_subdirectory(autopilot)
 add_subdirectory(integrator)
 add_subdirectory(logger)
 add_subdirectory(viewer)
+add_subdirectory(campaign)
 add_subdirectory(bench)
 
 if(SHIPSIM_BUILD_TESTS)

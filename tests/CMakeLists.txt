@@ -132,3 +132,17 @@ add_dependencies(study_test shipsim-study)
 shipsim_net_test(lcm_spy lcm_spy.sh)
 set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
 set_tests_properties(lcm_spy PROPERTIES SKIP_RETURN_CODE 77)
+
+# Campaigns: plans, seeds, intervals, the crash-safe case store (campaign/); and the tool end to end
+# (with mpirun when MPI was found).
+shipsim_unit_test(campaign_test unit/campaign_test.cpp)
+target_link_libraries(campaign_test PRIVATE shipsim_campaign)
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/campaign.sh)
+set_tests_properties(campaign PROPERTIES
+  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  TIMEOUT 300 RUN_SERIAL TRUE)
+# scripts/slurm/campaign.sbatch under a real one-node Slurm started by the test (skips without it).
+add_test(NAME slurm_campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_campaign.sh)
+set_tests_properties(slurm_campaign PROPERTIES
+  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  TIMEOUT 300 RUN_SERIAL TRUE)
