@@ -335,6 +335,11 @@ std::vector<KeySpec> build_schema() {
       {"integrator.iteration", "newton",
        "stage equations of implicit methods: simplified newton, or functional iteration",
        one_of({"newton", "functional"})},
+      {"integrator.newton_tol", "",
+       "fixed step: the implicit stage iteration stops when its predicted error is below this, "
+       "relative to the state; empty: 4 ulps (to rounding). E.g. 1e-6 for the paper's looser "
+       "iteration; steps short of it are counted (unconverged_steps)",
+       optional_positive("to rounding")},
       {"integrator.max_iterations", "7",
        "iterations per stage system before a step is retried smaller (fixed step: at least 50)",
        integer_in(2, 1000)},

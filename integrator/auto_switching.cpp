@@ -80,6 +80,8 @@ void AutoSwitching::sync_counters() {
   stats_.jacobian_evals = a.jacobian_evals + b.jacobian_evals;
   stats_.lu_decompositions = a.lu_decompositions + b.lu_decompositions;
   stats_.newton_iterations = a.newton_iterations + b.newton_iterations;
+  stats_.unconverged_steps = b.unconverged_steps;
+  stats_.unconverged_first_t = b.unconverged_first_t;
   stats_.convergence_rate_sum = a.convergence_rate_sum + b.convergence_rate_sum;
   stats_.convergence_rate_count = a.convergence_rate_count + b.convergence_rate_count;
 }

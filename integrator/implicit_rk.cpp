@@ -12,6 +12,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 const double kMuReal = 3.0 + std::cbrt(9.0) - std::cbrt(3.0);
 const double kS6 = std::sqrt(6.0);
 const double kRadauE[3] = {(-13 - 7 * kS6) / 3, (-13 + 7 * kS6) / 3, -1.0 / 3};
+// Fixed-step default of integrator.newton_tol: 4 ulps relative to the state.
+constexpr double kFixedStepNewtonTol = 4 * kEps;
 }  // namespace
 
 ImplicitRungeKutta::ImplicitRungeKutta(const ButcherTableau& tableau) : tab_(tableau) {
@@ -26,6 +28,25 @@ ImplicitRungeKutta::ImplicitRungeKutta(const ButcherTableau& tableau) : tab_(tab
     Eigen::RowVectorXd b(s_);
     for (int i = 0; i < s_; ++i) b(i) = tab_.b[static_cast<size_t>(i)];
     dz_ = b * A_.inverse();
+    // y_new = y + Z dz^T: an iteration error e in Z reaches y_new as e sum|dz| (gauss: 3.5 e);
+    // stiffly accurate methods take y + Z_s and need no factor (see the DIRK case below).
+    if (!tab_.stiffly_accurate()) stage_error_gain_ = 1.0 / std::max(1.0, dz_.cwiseAbs().sum());
+  } else {
+    // A diagonally implicit method takes K_i = (Z_i - known) / (h a_ii) (no extra evaluation), so
+    // an iteration error e in Z_i reaches y_new as about e sum|a| / a_ii (sdirk4: 68 e): in fixed
+    // step the stage tolerance is tightened by that gain, else 4 ulps per stage added up to a floor
+    // of 2e-12 on the Brusselator (t = 2, h = 0.0025). Where the rounding of Z_i stops the updates
+    // first, the rounding-floor rule of converged() accepts them.
+    double gamma_min = std::abs(tab_.a(0, 0)), spread = 0;
+    for (int i = 0; i < s_; ++i) {
+      gamma_min = std::min(gamma_min, std::abs(tab_.a(i, i)));
+      double row = 0;
+      for (int j = 0; j <= i; ++j) row += std::abs(tab_.a(i, j));
+      spread = std::max(spread, row);
+    }
+    double bsum = 0;
+    for (double bi : tab_.b) bsum += std::abs(bi);
+    stage_error_gain_ = gamma_min / (spread + bsum);
   }
 }
 
@@ -67,14 +88,34 @@ void ImplicitRungeKutta::do_initialize(int n) {
   if (coupled_) lu_coupled_.compute(Mat::Identity(n * s_, n * s_));
 }
 
-double ImplicitRungeKutta::stage_norm(const Eigen::Ref<const Mat>& dz, const Vec& y) const {
+void ImplicitRungeKutta::set_stage_scale(const Vec& y, double h) {
+  if (fixed_step()) {
+    // Relative to what the stage values span, y to y + h f0 (a component passing through zero
+    // is measured against its increment, not against the rounding of zero).
+    scale_ = atol() + rtol() * (y.array().abs() + h * f0_.array().abs());
+  } else {
+    scale_ = atol() + rtol() * y.array().abs();
+  }
+}
+
+double ImplicitRungeKutta::stage_norm(const Eigen::Ref<const Mat>& dz) const {
   double sum = 0;
   for (Eigen::Index j = 0; j < dz.cols(); ++j)
     for (Eigen::Index i = 0; i < dz.rows(); ++i) {
-      const double e = dz(i, j) / (atol() + rtol() * std::abs(y(i)));
+      const double e = dz(i, j) / scale_(i);
       sum += e * e;
     }
   return std::sqrt(sum / static_cast<double>(dz.size()));
+}
+
+double ImplicitRungeKutta::newton_kappa() const {
+  // Adaptive: Hairer's kappa, tied to rtol (a step that does not converge is retried smaller).
+  if (!fixed_step()) return std::max(10 * kEps / rtol(), std::min(0.03, std::sqrt(rtol())));
+  // Fixed step: nothing retries the step, and the iteration error of every step adds to the
+  // global error, so it must stay well below the method's local error: by default a few ulps of
+  // the state, or the user's integrator.newton_tol (relative; the paper's looser iteration).
+  const double tol = options().newton_tol > 0 ? options().newton_tol : kFixedStepNewtonTol;
+  return tol * stage_error_gain_ / rtol();
 }
 
 const Eigen::PartialPivLU<Mat>& ImplicitRungeKutta::lu_for(double h, double gamma) {
@@ -99,7 +140,9 @@ const Eigen::PartialPivLU<Mat>& ImplicitRungeKutta::lu_for(double h, double gamm
 // when theta >= 1 or when theta^(kmax - k) / (1 - theta) |dZ_k| > kappa predicts no convergence.
 ImplicitRungeKutta::Newton ImplicitRungeKutta::converged(int k, double dnorm, double& dnorm_prev,
                                                          double& rate_sum, int& rates) {
-  const double kappa = std::max(10 * kEps / rtol(), std::min(0.03, std::sqrt(rtol())));
+  const double kappa = newton_kappa();
+  // An update below one ulp of the state leaves nothing to do.
+  const double ulp = kEps / rtol();
   const int kmax = max_iterations();
   if (!std::isfinite(dnorm)) return Newton::kFailed;
   if (k == 0) {
@@ -110,8 +153,9 @@ ImplicitRungeKutta::Newton ImplicitRungeKutta::converged(int k, double dnorm, do
     ++rates;
     last_theta_ = theta;
     if (theta >= 1.0) {
-      // At the rounding floor the updates stop shrinking: that is convergence, not divergence.
-      return dnorm <= 100 * kappa ? Newton::kConverged : Newton::kFailed;
+      // The updates stopped shrinking. Below the tolerance, or at the rounding floor (10 ulps),
+      // that is convergence; above, the iteration stalled or diverges.
+      return dnorm <= std::max(kappa, 10 * ulp) ? Newton::kConverged : Newton::kStalled;
     }
     // Predicted non-convergence within kmax iterations: only where a smaller step can follow.
     if (!fixed_step() && k + 1 < kmax &&
@@ -124,11 +168,20 @@ ImplicitRungeKutta::Newton ImplicitRungeKutta::converged(int k, double dnorm, do
   // One update is accepted on the carried-over rate only with a Jacobian formed at this step: with
   // a reused one the rate may be stale (stiffness that falls within the step, e.g. problem
   // stiffness-pulse, gave wrong steps whose RADAU5 estimate, filtered by the old J, looked fine).
-  if (k == 0 && !jacobian_fresh_ && dnorm >= 1e-14) return Newton::kContinue;
-  return (eta_ * dnorm <= kappa || dnorm < 1e-14) ? Newton::kConverged : Newton::kContinue;
+  const double done = ulp * (fixed_step() ? stage_error_gain_ : 1.0);
+  if (k == 0 && !jacobian_fresh_ && dnorm > done) return Newton::kContinue;
+  return (eta_ * dnorm <= kappa || dnorm <= done) ? Newton::kConverged : Newton::kContinue;
 }
 
-bool ImplicitRungeKutta::solve_coupled(double t, const Vec& y, double h) {
+// What an iteration that stopped short of its tolerance leaves: in adaptive mode a failed step
+// (retried smaller); in fixed step an unconverged but usable iterate if it made progress (its last
+// update below its first), else a failure (docs/USER_GUIDE.md, "Stage equations").
+ImplicitRungeKutta::Solve ImplicitRungeKutta::short_of_tolerance(double first, double last) const {
+  if (!fixed_step() || !std::isfinite(last) || !(last < first)) return Solve::kFailed;
+  return Solve::kUnconverged;
+}
+
+ImplicitRungeKutta::Solve ImplicitRungeKutta::solve_coupled(double t, const Vec& y, double h) {
   const bool newton = options().iteration == SolverOptions::Iteration::kNewton;
   if (newton && coupled_h_ != h) {
     // M = I - h A (x) J, assembled block by block.
@@ -141,13 +194,16 @@ bool ImplicitRungeKutta::solve_coupled(double t, const Vec& y, double h) {
     ++stats_.lu_decompositions;
     coupled_h_ = h;
   }
+  set_stage_scale(y, h);
   for (int i = 0; i < s_; ++i) tstage_[static_cast<size_t>(i)] = t + tab_.c[static_cast<size_t>(i)] * h;
   // Start from the stage values of f0 extrapolated linearly (Z_i = c_i h f0).
   for (int i = 0; i < s_; ++i) Z_.col(i) = (tab_.c[static_cast<size_t>(i)] * h) * f0_;
-  double dprev = 0, rate_sum = 0;
+  double dprev = 0, rate_sum = 0, dfirst = 0, dlast = 0;
   int rates = 0;
   const int kmax = max_iterations();
-  for (int k = 0; k < kmax; ++k) {
+  Solve result = Solve::kFailed;
+  int k = 0;
+  for (; k < kmax; ++k) {
     for (int i = 0; i < s_; ++i) Ystage_.col(i) = y + Z_.col(i);
     eval(s_, tstage_.data(), Ystage_, Fstage_);  // all stages in one batch
     ++stats_.newton_iterations;
@@ -161,28 +217,39 @@ bool ImplicitRungeKutta::solve_coupled(double t, const Vec& y, double h) {
       dZ_ = Eigen::Map<const Mat>(dvec_.data(), n_, s_);
     }
     Z_ += dZ_;
-    const Newton state = converged(k, stage_norm(dZ_, y), dprev, rate_sum, rates);
-    if (state == Newton::kFailed) break;
+    dlast = stage_norm(dZ_);
+    if (k == 0) dfirst = dlast;
+    const Newton state = converged(k, dlast, dprev, rate_sum, rates);
     if (state == Newton::kConverged) {
-      last_iterations_ = k + 1;
-      if (rates) {
-        stats_.convergence_rate_sum += rate_sum / rates;
-        ++stats_.convergence_rate_count;
-      }
-      K_.noalias() = Z_ * Ainv_t_;
-      K_ /= h;
-      return true;
+      result = Solve::kConverged;
+      ++k;
+      break;
+    }
+    if (state != Newton::kContinue) {
+      result = state == Newton::kStalled ? short_of_tolerance(dfirst, dlast) : Solve::kFailed;
+      ++k;
+      break;
     }
   }
-  last_iterations_ = kmax;
-  return false;
+  if (k == kmax && result == Solve::kFailed) result = short_of_tolerance(dfirst, dlast);
+  last_iterations_ = k;
+  if (result == Solve::kFailed) return result;
+  if (rates) {
+    stats_.convergence_rate_sum += rate_sum / rates;
+    ++stats_.convergence_rate_count;
+  }
+  K_.noalias() = Z_ * Ainv_t_;
+  K_ /= h;
+  return result;
 }
 
-bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
+ImplicitRungeKutta::Solve ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
   const bool newton = options().iteration == SolverOptions::Iteration::kNewton;
   const int kmax = max_iterations();
+  set_stage_scale(y, h);
   double worst_theta = 0;
   int iterations = 0, worst_stage_iterations = 0;
+  Solve result = Solve::kConverged;
   for (int i = 0; i < s_; ++i) {
     const double gamma = tab_.a(i, i);
     const double ti = t + tab_.c[static_cast<size_t>(i)] * h;
@@ -198,9 +265,9 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
     } else {
       z = (tab_.c[0] * h) * f0_;
     }
-    double dprev = 0, rate_sum = 0;
+    double dprev = 0, rate_sum = 0, dfirst = 0, dlast = 0;
     int rates = 0;
-    bool ok = false;
+    Solve stage = Solve::kFailed;
     int stage_iterations = 0;
     for (int k = 0; k < kmax; ++k) {
       ++stage_iterations;
@@ -215,18 +282,25 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
         delta_ = step_;
       }
       z += delta_;
-      const Newton state = converged(k, stage_norm(delta_, y), dprev, rate_sum, rates);
-      if (state == Newton::kFailed) break;
+      dlast = stage_norm(delta_);
+      if (k == 0) dfirst = dlast;
+      const Newton state = converged(k, dlast, dprev, rate_sum, rates);
       if (state == Newton::kConverged) {
-        ok = true;
+        stage = Solve::kConverged;
         break;
       }
+      if (state != Newton::kContinue) {
+        stage = state == Newton::kStalled ? short_of_tolerance(dfirst, dlast) : Solve::kFailed;
+        break;
+      }
+      if (k + 1 == kmax) stage = short_of_tolerance(dfirst, dlast);
     }
     worst_stage_iterations = std::max(worst_stage_iterations, stage_iterations);
-    if (!ok) {
+    if (stage == Solve::kFailed) {
       last_iterations_ = iterations;
-      return false;
+      return Solve::kFailed;
     }
+    if (stage == Solve::kUnconverged) result = Solve::kUnconverged;
     if (rates) {
       stats_.convergence_rate_sum += rate_sum / rates;
       ++stats_.convergence_rate_count;
@@ -239,11 +313,13 @@ bool ImplicitRungeKutta::solve_diagonal(double t, const Vec& y, double h) {
   // average over the stages (integer-divided, as before) hid stale Jacobians on stiff stretches.
   last_theta_ = worst_theta;
   last_iterations_ = worst_stage_iterations;
-  return true;
+  return result;
 }
 
-bool ImplicitRungeKutta::single_step(double t, const Vec& y, double h, Vec& y_new) {
-  if (!(coupled_ ? solve_coupled(t, y, h) : solve_diagonal(t, y, h))) return false;
+ImplicitRungeKutta::Solve ImplicitRungeKutta::single_step(double t, const Vec& y, double h,
+                                                          Vec& y_new) {
+  const Solve r = coupled_ ? solve_coupled(t, y, h) : solve_diagonal(t, y, h);
+  if (r == Solve::kFailed) return r;
   if (tab_.stiffly_accurate()) {
     y_new = y + Z_.col(s_ - 1);
   } else if (coupled_) {
@@ -253,7 +329,7 @@ bool ImplicitRungeKutta::single_step(double t, const Vec& y, double h, Vec& y_ne
     y_new = y;
     for (int i = 0; i < s_; ++i) y_new.noalias() += (h * tab_.b[static_cast<size_t>(i)]) * K_.col(i);
   }
-  return true;
+  return r;
 }
 
 bool ImplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) {
@@ -270,17 +346,28 @@ bool ImplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, V
       lu_h_ = {0, 0};
       coupled_h_ = err_h_ = 0;
     }
-    bool ok;
     const bool doubling = !fixed_step() && tab_.embedded_order == 0;
+    Solve r;
     if (doubling) {
-      // Step doubling: two half steps propagate, one full step estimates the error.
-      ok = single_step(t, y, 0.5 * h, y_half_) &&
-           single_step(t + 0.5 * h, y_half_, 0.5 * h, y_new) &&
-           single_step(t, y, h, y_full_);
-      if (ok) err = (y_new - y_full_) / (std::pow(2.0, tab_.order) - 1.0);
+      // Step doubling: two half steps propagate, one full step estimates the error (adaptive
+      // mode only, where an unconverged iterate is a failure).
+      r = single_step(t, y, 0.5 * h, y_half_);
+      if (r != Solve::kFailed) r = single_step(t + 0.5 * h, y_half_, 0.5 * h, y_new);
+      if (r != Solve::kFailed) r = single_step(t, y, h, y_full_);
+      if (r != Solve::kFailed) err = (y_new - y_full_) / (std::pow(2.0, tab_.order) - 1.0);
     } else {
-      ok = single_step(t, y, h, y_new);
+      r = single_step(t, y, h, y_new);
     }
+    // Fixed step, short of the tolerance: first once more with a Jacobian formed here; then the
+    // iterate is kept and counted (Statistics::unconverged_steps), never silently.
+    if (r == Solve::kUnconverged && newton && !jacobian_fresh_) {
+      refresh_jacobian_ = true;
+      continue;
+    }
+    if (r == Solve::kUnconverged) {
+      if (stats_.unconverged_steps++ == 0) stats_.unconverged_first_t = t;
+    }
+    const bool ok = r != Solve::kFailed;
     if (ok) {
       // Reuse J while the iteration converges fast (RADAU5's rule).
       refresh_jacobian_ = last_iterations_ > 2 && last_theta_ > 1e-3;

@@ -1,8 +1,57 @@
 #include "shipsim/rosenbrock.hpp"
 
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <array>
+#include <cmath>
+
 #include "shipsim/method_registry.hpp"
 
 namespace shipsim::ode {
+
+RosenbrockTableau with_exact_order3_weights(RosenbrockTableau r) {
+  const int s = r.stages;
+  Mat C = Mat::Zero(s, s), a = Mat::Zero(s, s);
+  for (int i = 0; i < s; ++i)
+    for (int j = 0; j < i; ++j) {
+      C(i, j) = r.C(i, j);
+      a(i, j) = r.A(i, j);
+    }
+  // Classical form (integrators.md 1): Gamma^-1 = diag(1/gamma) - C, alpha = a Gamma, b = Gamma^T m.
+  Mat gamma_inv = -C;
+  gamma_inv.diagonal().array() += 1.0 / r.gamma;
+  const Mat G = gamma_inv.inverse();
+  const Mat alpha = a * G;
+  Mat beta = alpha + G;  // strictly lower part used below
+  beta.diagonal().setZero();
+  for (int i = 0; i < s; ++i)
+    for (int j = i + 1; j < s; ++j) beta(i, j) = 0;
+  const Vec alpha_i = alpha.rowwise().sum(), beta_i = beta.rowwise().sum();
+  // The conditions of orders 1 to 3 (Hairer-Wanner II, Table IV.7.1), linear in b.
+  Mat M(4, s);
+  Vec rhs(4);
+  const double g = r.gamma;
+  M.row(0).setOnes();
+  rhs(0) = 1.0;
+  M.row(1) = beta_i.transpose();
+  rhs(1) = 0.5 - g;
+  M.row(2) = alpha_i.array().square().matrix().transpose();
+  rhs(2) = 1.0 / 3.0;
+  M.row(3) = (beta * beta_i).transpose();
+  rhs(3) = 1.0 / 6.0 - g + g * g;
+  // They need not determine b (GRK4T's a4j = a3j make them rank 3): the smallest change of the
+  // given weights that meets them.
+  Vec b = G.transpose() * Eigen::Map<const Vec>(r.m.data(), s);
+  b += M.completeOrthogonalDecomposition().solve(rhs - M * b);
+  const Vec m = G.transpose().fullPivLu().solve(b);
+  for (int i = 0; i < s; ++i) {
+    r.m[static_cast<size_t>(i)] = m(i);
+    r.alpha[static_cast<size_t>(i)] = alpha_i(i);
+    r.d[static_cast<size_t>(i)] = G.row(i).sum();  // gamma_i = sum_{j<=i} gamma_ij
+  }
+  return r;
+}
+
 namespace {
 
 std::vector<RosenbrockTableau> build() {
@@ -39,8 +88,12 @@ std::vector<RosenbrockTableau> build() {
     const double g = 0.231;
     r.d = {g, -0.270629667 + g, 1.003223868 - 0.863004681 + g,
            0.777813216 - 0.772055131 - 0.256462119 + g};
-    r.source = "Yeak & Maimun, eqs. 33-37 (integrators.md 3.2)";
-    t.push_back(r);
+    r.source = "Yeak & Maimun, eqs. 33-37 (integrators.md 3.2); m, alpha_i, gamma_i re-solved to "
+               "16 digits from the printed a, c";
+    // The 10 printed digits leave the conditions of orders 1-3 unmet by up to 2e-8, a floor of
+    // ~3e-10 in the global error (Prothero-Robinson, T = 10). Re-solved from the printed a and c
+    // the weights change by ~1e-8 and the method is exactly third order.
+    t.push_back(with_exact_order3_weights(r));
   }
   return t;
 }
@@ -108,7 +161,51 @@ bool Rosenbrock::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err)
   return y_new.allFinite();
 }
 
+namespace {
+// Scraton's y1 weights on z0..z3, repaired. The printed 10 digits leave R(z) - e^z = 5.7e-11 z +
+// 3.4e-11 z^2 + ... (integrators.md 3.3): a consistency defect, a floor of ~4e-11 in the global
+// error. On y' = lambda y each z_i is a power series in z = h lambda that does not depend on the
+// weights, so R(z) = 1 + sum w_i Z_i(z) is linear in w: the smallest change of the printed w that
+// makes the z, z^2, z^3 terms exact (orders 1 and 2 have one tree each, so this makes them exact on
+// every problem; the remaining order-3 tree's residual ~1e-10 enters only at O(h^3)).
+std::array<double, 4> scraton_weights() {
+  constexpr double g = 0.55;
+  using S = std::array<double, 4>;  // coefficients of z^0..z^3
+  auto add = [](const S& x, double a, const S& y) {
+    S r{};
+    for (size_t k = 0; k < 4; ++k) r[k] = x[k] + a * y[k];
+    return r;
+  };
+  auto times_z = [](const S& x) { return S{0, x[0], x[1], x[2]}; };
+  auto over_w = [](const S& x) {  // x / (1 - g z)
+    S r{};
+    for (size_t k = 0; k < 4; ++k)
+      for (size_t j = 0; j <= k; ++j) r[k] += x[j] * std::pow(g, static_cast<double>(k - j));
+    return r;
+  };
+  const S one{1, 0, 0, 0};
+  const S z0 = over_w(times_z(one));
+  const S z1 = over_w(z0);
+  const S y2 = add(add(one, 1.0490950708, z0), -0.1857285894, z1);
+  const S z2 = over_w(add(z1, -1.1601352857, times_z(y2)));
+  const S y3 = add(add(add(one, 0.5286554427, z0), -0.1943049474, z1), -0.3114735159, z2);
+  const S z3 = over_w(add(add(z2, 0.6876300395, times_z(y2)), 1.0701819460, times_z(y3)));
+  Eigen::Matrix<double, 3, 4> P;
+  for (int k = 1; k <= 3; ++k) {
+    const auto K = static_cast<size_t>(k);
+    P.row(k - 1) << z0[K], z1[K], z2[K], z3[K];
+  }
+  Eigen::Vector4d w(1.0460771164, -0.9233005966, -0.4975710601, 0.4991903534);
+  const Eigen::Vector3d target(1.0, 0.5, 1.0 / 6.0);
+  const Eigen::Vector3d defect = target - P * w;
+  w += P.transpose() * (P * P.transpose()).inverse() * defect;
+  return {w(0), w(1), w(2), w(3)};
+}
+}  // namespace
+
 void Scraton::do_initialize(int n) {
+  static const std::array<double, 4> weights = scraton_weights();
+  w_ = weights;
   JacobianIntegrator::do_initialize(n);
   W_.setZero(n + 1, n + 1);
   for (Vec* v : {&x0_, &z0_, &z1_, &z2_, &z3_, &x2_, &x3_, &x1_, &f0_, &f2_, &f3_, &e_, &tmp_}) {
@@ -153,7 +250,7 @@ bool Scraton::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) {
   f_hat(x3_, f3_);
   tmp_ = z2_ + 0.6876300395 * h * f2_ + 1.0701819460 * h * f3_;
   z3_ = lu_.solve(tmp_);
-  x1_ = x0_ + 1.0460771164 * z0_ - 0.9233005966 * z1_ - 0.4975710601 * z2_ + 0.4991903534 * z3_;
+  x1_ = x0_ + w_[0] * z0_ + w_[1] * z1_ + w_[2] * z2_ + w_[3] * z3_;  // repaired weights
   // Paper eq. 32, filtered.
   e_ = -0.1195847349 * (x1_ - x0_) + 0.0148758403 * h * f0_ + 0.0408237989 * h * f2_ +
        0.0638850956 * h * f3_;

@@ -35,6 +35,7 @@ RunSettings RunSettings::from_config(const Config& c) {
                            ? ode::SolverOptions::Iteration::kFunctional
                            : ode::SolverOptions::Iteration::kNewton;
   s.solver.max_iterations = static_cast<int>(c.integer("integrator.max_iterations"));
+  s.solver.newton_tol = c.optional_number("integrator.newton_tol").value_or(0);
   s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
   s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
   s.solver.dopri_counting = c.str("integrator.stiffness_counting") == "dopri";
@@ -107,6 +108,7 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
   const auto wall0 = Clock::now();
   std::int64_t eigen_steps = 0, beta_steps = 0;
   std::size_t switches_reported = 0;
+  bool unconverged_reported = false;
   auto last_wall = wall0;
   StateSample sample;
   sample.y = y0;
@@ -179,6 +181,18 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       beta_steps = integ->stats().stiff_beta_steps;
       last_wall = now;
       recorder.stats(st);
+      // The first step kept with its stage iteration short of integrator.newton_tol: one event,
+      // the count goes on in SOLVER_STATS and the summary (docs/USER_GUIDE.md, "Stage equations").
+      if (!unconverged_reported && integ->stats().unconverged_steps > 0) {
+        unconverged_reported = true;
+        std::ostringstream msg;
+        msg.precision(10);
+        msg << "warning: a step at t = " << integ->stats().unconverged_first_t
+            << " s kept its stage iteration short of integrator.newton_tol (counted in "
+               "unconverged_steps)";
+        recorder.event({RunEvent::kInfo, false, integ->stats().unconverged_first_t, "integrator",
+                        msg.str()});
+      }
       // Method auto: one event per switch of this interval, in order.
       const auto& log = integ->stats().switch_log;
       for (; switches_reported < log.size(); ++switches_reported) {

@@ -12,6 +12,12 @@ class PointwiseProblem : public TestProblem {
   void rhs(int n, const double* t, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
     for (int i = 0; i < n; ++i) f(t[i], Y.col(i), F.col(i));
   }
+  // df/dt: zero for the autonomous problems; the non-autonomous ones override it (or, like
+  // stiffness-pulse, say they have none, leaving it to the integrator's difference).
+  bool has_time_derivative() const override { return true; }
+  void time_derivative(double, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> ft) override {
+    ft.setZero();
+  }
 
  protected:
   virtual void f(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> dy) const = 0;
@@ -61,6 +67,11 @@ class ProtheroRobinson final : public PointwiseProblem {
  protected:
   void f(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> dy) const override {
     dy(0) = lambda_ * (y(0) - std::sin(t)) + std::cos(t);
+  }
+
+ public:
+  void time_derivative(double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> ft) override {
+    ft(0) = -lambda_ * std::cos(t) - std::sin(t);
   }
 
  private:
@@ -205,11 +216,14 @@ class Brusselator final : public PointwiseProblem {
   Vec initial_state() const override { return vec({1.5, 3.0}); }
   double t_end() const override { return 20.0; }
   std::optional<Vec> reference(double t) const override {
-    if (t != 20.0) return std::nullopt;
-    return vec({0.4986370712683373, 4.596780349451985});
+    // mpmath odefun (Taylor series, 30 digits, tol 1e-28), rounded to double.
+    if (t == 2.0) return vec({0.7836527176641998021285, 2.263802701489876455746});
+    if (t == 20.0) return vec({0.4986370712683478486499, 4.596780349452011183202});
+    return std::nullopt;
   }
-  std::string reference_source() const override { return "computed here: dopri5 at h = 1e-3 and 5e-4 (equal to 1e-15), ARKODE Fehlberg 7(8) "
-           "and Higham-Hall agree within 1e-13"; }
+  std::string reference_source() const override {
+    return "mpmath odefun at 30 digits (tol 1e-28), t = 2 and t = 20";
+  }
   void jacobian(double, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override {
     J << 2.0 * y(0) * y(1) - 4.0, y(0) * y(0),
          3.0 - 2.0 * y(0) * y(1), -y(0) * y(0);
@@ -319,6 +333,12 @@ class ShipRoll final : public PointwiseProblem {
             kInertia;
   }
 
+ public:
+  void time_derivative(double t, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec> ft) override {
+    ft(0) = 0.0;
+    ft(1) = -m0_ * omega_ * std::sin(omega_ * t) / kInertia;
+  }
+
  private:
   double m0_, omega_, phi0_, p0_, phi_v_, b1_, b2_;
 };
@@ -362,6 +382,7 @@ class StiffnessPulse final : public PointwiseProblem {
     return kOff - kOn;
   }
   double lambda(double t) const { return -1.0 + (ls_ + 1) * s(t); }
+  bool has_time_derivative() const override { return false; }  // left to the difference
 
  protected:
   void f(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> dy) const override {

@@ -204,6 +204,7 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("steps").value(s.last_stats ? s.last_stats->steps : 0);
   j.key("rejected_steps").value(s.last_stats ? s.last_stats->rejected_steps : 0);
   j.key("newton_iterations").value(s.last_stats ? s.last_stats->newton_iterations : 0);
+  j.key("unconverged_steps").value(s.last_stats ? s.last_stats->unconverged_steps : 0);
   j.key("mean_convergence_rate");
   if (s.last_stats && s.last_stats->mean_convergence_rate >= 0) {
     j.value(s.last_stats->mean_convergence_rate);

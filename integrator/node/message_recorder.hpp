@@ -69,6 +69,7 @@ class MessageRecorder final : public Recorder {
     m.jacobian_evals = st.jacobian_evals;
     m.lu_decompositions = st.lu_decompositions;
     m.newton_iterations = st.newton_iterations;
+    m.unconverged_steps = st.unconverged_steps;
     m.mean_convergence_rate = st.mean_convergence_rate();
     m.error_norm = st.last_error_norm;
     m.h_lambda = st.last_h_lambda;

@@ -31,19 +31,27 @@ class ImplicitRungeKutta final : public JacobianIntegrator {
   void do_reset_history() override { f0_valid_ = false; }
 
  private:
-  // One step without an error estimate; false if the stage equations did not converge.
-  bool single_step(double t, const Vec& y, double h, Vec& y_new);
-  bool solve_coupled(double t, const Vec& y, double h);
-  bool solve_diagonal(double t, const Vec& y, double h);
+  // How the stage equations ended: converged; short of the tolerance but usable (fixed step
+  // only, counted in Statistics::unconverged_steps); failed.
+  enum class Solve { kConverged, kUnconverged, kFailed };
+  // One step without an error estimate.
+  Solve single_step(double t, const Vec& y, double h, Vec& y_new);
+  Solve solve_coupled(double t, const Vec& y, double h);
+  Solve solve_diagonal(double t, const Vec& y, double h);
   // The iteration matrix's LU for (h, gamma), reused while neither h nor J changes.
   const Eigen::PartialPivLU<Mat>& lu_for(double h, double gamma);
   // In fixed-step mode a step cannot be retried smaller, so the iteration may run longer.
   int max_iterations() const {
     return fixed_step() ? std::max(50, options().max_iterations) : options().max_iterations;
   }
-  double stage_norm(const Eigen::Ref<const Mat>& dz, const Vec& y) const;
-  enum class Newton { kContinue, kConverged, kFailed };
+  // Weights of the stage iteration's RMS norm for a step from y (scale_), and the norm.
+  void set_stage_scale(const Vec& y, double h);
+  double stage_norm(const Eigen::Ref<const Mat>& dz) const;
+  // The iteration's tolerance kappa in that norm (adaptive: Hairer's; fixed: newton_tol).
+  double newton_kappa() const;
+  enum class Newton { kContinue, kConverged, kStalled, kFailed };
   Newton converged(int k, double dnorm, double& dnorm_prev, double& rate_sum, int& rates);
+  Solve short_of_tolerance(double first_update, double last_update) const;
 
   const ButcherTableau& tab_;
   int s_ = 0, n_ = 0;
@@ -66,6 +74,7 @@ class ImplicitRungeKutta final : public JacobianIntegrator {
   Eigen::VectorXd zvec_, dvec_;
   bool f0_valid_ = false, jacobian_fresh_ = false, jacobian_valid_ = false;
   bool refresh_jacobian_ = true;
+  double stage_error_gain_ = 1.0;  // fixed step: tolerance factor for DIRK stages (constructor)
   double eta_ = 1.0;  // Hairer's eta = theta / (1 - theta) carried between steps
   int last_iterations_ = 0;
   double last_theta_ = 0;

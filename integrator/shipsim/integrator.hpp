@@ -48,6 +48,10 @@ struct Statistics {
   std::int64_t jacobian_evals = 0;
   std::int64_t lu_decompositions = 0;
   std::int64_t newton_iterations = 0;
+  // Fixed-step implicit methods: steps whose stage iteration stopped short of its tolerance
+  // (integrator.newton_tol) and were kept anyway (docs/USER_GUIDE.md, "Stage equations").
+  std::int64_t unconverged_steps = 0;
+  double unconverged_first_t = std::numeric_limits<double>::quiet_NaN();
   double convergence_rate_sum = 0;  // of per-step mean Newton contraction (paper eq. 38)
   std::int64_t convergence_rate_count = 0;
   double last_h = 0;
@@ -84,6 +88,10 @@ struct SolverOptions {
   enum class Iteration { kNewton, kFunctional };
   Iteration iteration = Iteration::kNewton;  // implicit stages
   int max_iterations = 7;                    // per stage system and step
+  // Fixed step: the stage iteration stops when its predicted remaining error is below newton_tol
+  // relative to the state (weights atol/rtol + |y|); 0: to rounding (a few ulps). Adaptive mode
+  // ignores it and uses Hairer's kappa tied to rtol.
+  double newton_tol = 0;
   bool stiffness_detection = true;
   double stiffness_threshold = 0;            // h|lambda| bound; 0: the method's default
   bool dopri_counting = false;               // 15 hits / 6 resets instead of every flagged step

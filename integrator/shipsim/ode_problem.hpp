@@ -20,6 +20,11 @@ class Problem {
   // Optional analytic Jacobian df/dy (else the integrator differences f in one batch).
   virtual bool has_jacobian() const { return false; }
   virtual void jacobian(double /*t*/, const Eigen::Ref<const Vec>& /*y*/, Eigen::Ref<Mat> /*J*/) {}
+  // Optional analytic df/dt, which Rosenbrock methods need on non-autonomous problems (else the
+  // integrator takes a fourth-order central difference in the same batch as the Jacobian).
+  virtual bool has_time_derivative() const { return false; }
+  virtual void time_derivative(double /*t*/, const Eigen::Ref<const Vec>& /*y*/,
+                               Eigen::Ref<Vec> /*ft*/) {}
 };
 
 }  // namespace shipsim::ode

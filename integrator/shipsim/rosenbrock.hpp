@@ -5,6 +5,7 @@
 // columns in one batch.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct RosenbrockTableau {
 };
 
 const std::vector<RosenbrockTableau>& rosenbrock_tableaux();
+// The same a and c with alpha_i, gamma_i their row sums and m changed as little as meets the order
+// conditions of orders 1-3 exactly -- repairs weights printed with too few digits.
+RosenbrockTableau with_exact_order3_weights(RosenbrockTableau r);
 const RosenbrockTableau* find_rosenbrock(const std::string& method);
 
 class Rosenbrock final : public JacobianIntegrator {
@@ -66,6 +70,7 @@ class Scraton final : public JacobianIntegrator {
   Mat W_;
   Eigen::PartialPivLU<Mat> lu_;
   Vec x0_, z0_, z1_, z2_, z3_, x2_, x3_, x1_, f0_, f2_, f3_, e_, tmp_, fy_, ya_;
+  std::array<double, 4> w_{};  // y1 weights on z0..z3 (the printed ones, repaired: rosenbrock.cpp)
 };
 
 }  // namespace shipsim::ode
