@@ -134,7 +134,8 @@ TEST_P(EveryMethod, AdaptiveModeMeetsItsTolerance) {
   if (GetParam() == "scraton") {
     // Known: the printed estimate E (paper eq. 32) measures 0.45 of the true local error on this
     // problem (h = 0.2 ... 0.025), so the global error ends 2x over the bound. Left visible.
-    GTEST_SKIP() << "scraton's E underestimates the local error here (see docs/results)";
+    GTEST_SKIP() << "scraton's E is 0.45 of its local error here, so it ends over this global bound; "
+                    "every step meets the tolerance: AdaptiveStepsKeepTheirTrueLocalError...";
   }
   auto integ = make_integrator(GetParam());
   if (!integ->supports_error_estimation()) {
@@ -360,4 +361,44 @@ TEST(StageEquations, UnconvergedFixedStepsAreCounted) {
   diverging->set_fixed_step(8.0);  // gamma h lambda = -2
   diverging->initialize(*prob, 0.0, prob->initial_state());
   EXPECT_THROW(diverging->advance_to(8.0), IntegrationError);
+}
+
+// What the docs claim for adaptive mode (docs/USER_GUIDE.md, "Fixed-step mode ..."): a step is
+// accepted when its local error is within the tolerance, in the controller's weighted RMS norm.
+// Checked on the TRUE local error of every accepted step, known exactly on the rotation (from any
+// state the exact flow is a rotation by w(r) dt). The global bound above adds the local errors as
+// if the rotation were neutral, but its rate depends on r: an amplitude error drifts the phase,
+// which is why scraton (E = 0.45 of its true local error here) ends over that bound, while every
+// one of its steps meets the tolerance. CVODE's multistep local error depends on its history
+// (and CVODE's own norm), so it is not measured this way.
+TEST_P(EveryMethod, AdaptiveStepsKeepTheirTrueLocalErrorWithinTheTolerance) {
+  auto integ = make_integrator(GetParam());
+  if (!integ->supports_error_estimation()) GTEST_SKIP() << "no error estimate";
+  if (GetParam().rfind("cvode", 0) == 0) GTEST_SKIP() << "multistep: local error from its history";
+  NonlinearRotation p;
+  for (double tol : {1e-5, 1e-8}) {
+    integ->set_adaptive(tol, tol, 0.01);
+    Vec y(2);
+    y << 0.6, 0.0;
+    integ->initialize(p, 0.0, y);
+    double worst = 0;
+    Integrator* in = integ.get();
+    ASSERT_TRUE(integ->advance_to(10.0, [&](double t, const Vec& yn) {
+      const Vec& y0 = in->previous_state();
+      const double dt = t - in->previous_time();
+      const double w = 1 + y0.squaredNorm();
+      Vec exact(2);
+      exact << std::cos(w * dt) * y0(0) - std::sin(w * dt) * y0(1),
+          std::sin(w * dt) * y0(0) + std::cos(w * dt) * y0(1);
+      double s = 0;
+      for (int i = 0; i < 2; ++i) {
+        const double e = (yn(i) - exact(i)) / (tol * (1 + std::max(std::abs(y0(i)), std::abs(yn(i)))));
+        s += e * e;
+      }
+      worst = std::max(worst, std::sqrt(s / 2));
+      return false;
+    }));
+    // Measured worst: 0.71 (dirk3, tol 1e-5), scraton 0.68, gauss-legendre-2 0.54; the claim is 1.
+    EXPECT_LE(worst, 1.0) << "tol " << tol;
+  }
 }
