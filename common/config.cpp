@@ -233,6 +233,11 @@ std::vector<KeySpec> build_schema() {
        "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "
        "hull) or linear (the paper's eqs. 16-17: constant linear.a, linear.b, linear.c)",
        one_of({"nonlinear", "linear"})},
+      {"forces.added_mass_form", "mass-matrix",
+       "how the coupled added mass enters: mass-matrix ((M_RB + A) nu' = tau, solved) or "
+       "lagged-rhs (the paper's eq. 17 read literally, a reproduction option: coupled "
+       "accelerations from the previous evaluation)",
+       one_of({"mass-matrix", "lagged-rhs"})},
       {"forces.diffraction", "on",
        "low-encounter-frequency diffraction force in sway, yaw and roll (Ohkusu/Umeda)",
        one_of({"on", "off"})},

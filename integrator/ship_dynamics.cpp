@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace shipsim {
@@ -10,6 +11,14 @@ ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
     : props_(props), forces_(forces), tau_(6, 64) {
   const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
   mass_lu_.compute(M);
+  mass_diag_ = M.diagonal();
+  mass_offdiag_ = M;
+  mass_offdiag_.diagonal().setZero();
+}
+
+double ShipDynamics::lagged_spectral_radius() const {
+  const Matrix6 jacobi = mass_diag_.cwiseInverse().asDiagonal() * mass_offdiag_;
+  return jacobi.eigenvalues().cwiseAbs().maxCoeff();
 }
 
 void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
@@ -30,7 +39,12 @@ void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>&
     Vector6 rhs6 = tau_.col(i);
     rhs6.head<3>() -= m * w.cross(v);
     rhs6.tail<3>() -= w.cross(props_.inertia * w);
-    f.segment<6>(idx::nu) = mass_lu_.solve(rhs6);
+    if (form_ == AddedMassForm::kLaggedRhs) {
+      last_accel_ = (rhs6 - mass_offdiag_ * last_accel_).cwiseQuotient(mass_diag_);
+      f.segment<6>(idx::nu) = last_accel_;
+    } else {
+      f.segment<6>(idx::nu) = mass_lu_.solve(rhs6);
+    }
     const double target = std::clamp(delta_c_, -max_angle, max_angle);
     f(idx::delta) = std::clamp((target - y(idx::delta)) / T, -max_rate, max_rate);
   }

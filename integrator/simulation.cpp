@@ -35,6 +35,7 @@ RunSettings RunSettings::from_config(const Config& c) {
                            ? ode::SolverOptions::Iteration::kFunctional
                            : ode::SolverOptions::Iteration::kNewton;
   s.solver.max_iterations = static_cast<int>(c.integer("integrator.max_iterations"));
+  s.lagged_added_mass = c.str("forces.added_mass_form") == "lagged-rhs";
   s.solver.newton_tol = c.optional_number("integrator.newton_tol").value_or(0);
   s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
   s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
@@ -92,6 +93,7 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
                          ForceSource& forces, RudderSource& rudder, Recorder& recorder) {
   RunResult result;
   ShipDynamics dynamics(props, forces);
+  if (s.lagged_added_mass) dynamics.set_added_mass_form(ShipDynamics::AddedMassForm::kLaggedRhs);
   auto integ = ode::make_integrator(s.method);
   integ->set_options(s.solver);
   if (s.fixed) {

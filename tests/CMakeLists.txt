@@ -26,7 +26,7 @@ shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_t
 target_link_libraries(integrator_test PRIVATE shipsim_integrator)
 
 shipsim_unit_test(ship_test unit/sign_conventions_test.cpp unit/hull_linear_model_test.cpp
-  unit/auto_switching_message_test.cpp)
+  unit/auto_switching_message_test.cpp unit/added_mass_form_test.cpp)
 target_link_libraries(ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
 target_include_directories(ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
 

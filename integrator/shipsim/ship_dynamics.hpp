@@ -52,12 +52,27 @@ class ShipDynamics final : public ode::Problem {
   void rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
            Eigen::Ref<ode::Mat> F) override;
   void set_rudder_command(double delta_c) { delta_c_ = delta_c; }
+  // forces.added_mass_form. kMassMatrix (default): (M_RB + A) nu' = rhs, solved. kLaggedRhs: the
+  // paper's eq. 17 read literally, a reproduction option: nu'_j = (rhs_j - sum_{k != j} M_jk
+  // nu'_k) / M_jj with the coupled accelerations nu'_k of the previous evaluation (in batch
+  // order) -- a Jacobi iteration spread over the evaluations, which converges to the mass-matrix
+  // answer only where the spectral radius of diag(M)^-1 offdiag(M) is below 1.
+  enum class AddedMassForm { kMassMatrix, kLaggedRhs };
+  void set_added_mass_form(AddedMassForm f) {
+    form_ = f;
+    last_accel_.setZero();
+  }
+  // Spectral radius of diag(M)^-1 offdiag(M), M = M_RB + A: where the lagged form diverges (> 1).
+  double lagged_spectral_radius() const;
   double rudder_command() const { return delta_c_; }
 
  private:
   HullProperties props_;
   ForceSource& forces_;
   Eigen::PartialPivLU<Matrix6> mass_lu_;
+  Matrix6 mass_offdiag_ = Matrix6::Zero();
+  Vector6 mass_diag_ = Vector6::Ones(), last_accel_ = Vector6::Zero();
+  AddedMassForm form_ = AddedMassForm::kMassMatrix;
   ForceMatrix tau_;
   double delta_c_ = 0;
 };

@@ -30,6 +30,7 @@ struct RunSettings {
   double capsize_roll = 1.2;  // [rad]
   double realtime_factor = 0;  // run.realtime_factor: 0 lock-step, else simulated s per wall s
   ode::SolverOptions solver;
+  bool lagged_added_mass = false;  // forces.added_mass_form = lagged-rhs (ShipDynamics)
   // Validates the [integrator] and [run] keys (method names, the step grid); throws ConfigError.
   static RunSettings from_config(const Config& c);
 };
