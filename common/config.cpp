@@ -233,6 +233,11 @@ std::vector<KeySpec> build_schema() {
        "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "
        "hull) or linear (the paper's eqs. 16-17: constant linear.a, linear.b, linear.c)",
        one_of({"nonlinear", "linear"})},
+      {"forces.added_mass_form", "mass-matrix",
+       "how the coupled added mass enters: mass-matrix ((M_RB + A) nu' = tau, solved) or "
+       "lagged-rhs (the paper's eq. 17 read literally, a reproduction option: coupled "
+       "accelerations from the previous evaluation)",
+       one_of({"mass-matrix", "lagged-rhs"})},
       {"forces.diffraction", "on",
        "low-encounter-frequency diffraction force in sway, yaw and roll (Ohkusu/Umeda)",
        one_of({"on", "off"})},
@@ -335,6 +340,11 @@ std::vector<KeySpec> build_schema() {
       {"integrator.iteration", "newton",
        "stage equations of implicit methods: simplified newton, or functional iteration",
        one_of({"newton", "functional"})},
+      {"integrator.newton_tol", "",
+       "fixed step: the implicit stage iteration stops when its predicted error is below this, "
+       "relative to the state; empty: 4 ulps (to rounding). E.g. 1e-6 for the paper's looser "
+       "iteration; steps short of it are counted (unconverged_steps)",
+       optional_positive("to rounding")},
       {"integrator.max_iterations", "7",
        "iterations per stage system before a step is retried smaller (fixed step: at least 50)",
        integer_in(2, 1000)},
