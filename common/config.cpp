@@ -228,6 +228,12 @@ std::vector<KeySpec> build_schema() {
        "sectional cross-flow drag coefficient C_D on the local draft [-]", non_negative()},
       {"ship.resistance_coefficient", "0.006",
        "total resistance coefficient C_T on the wetted surface [-]", non_negative()},
+      // Capsize-physics couplings (issue 12; ../shared/reference/capsize_physics.md 3 and 4).
+      {"ship.lateral_force_depth", "0.35",
+       "acting point of the hull's lateral manoeuvring force (Clarke and cross-flow), below the "
+       "waterline as a fraction of the draft: its roll moment is K = -z_H Y [-] (0.33-0.35 from "
+       "two published 4-DOF data sets, capsize_physics.md 3)",
+       number_in(0, 1, false, false)},
 
       {"forces.model", "nonlinear",
        "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "

@@ -197,6 +197,10 @@ HullModel::HullModel(const Config& c)
   rudder_.z = cg.z() - g.rudder.z;
   if (rudder_.area > 0 && rudder_.span <= 0) c.fail("rudder.span_m", "must be > 0");
 
+  // The hull's lateral force acts at H, a fraction of the draft below the waterline
+  // (capsize_physics.md 3): z_H below G, so its roll moment about G is K = -z_H Y.
+  lateral_force_z_ = cg.z() - (1 - c.number("ship.lateral_force_depth")) * part.draft_m;
+
   // Propulsion: a constant thrust equal to the calm-water resistance at the service speed.
   PressureForce pf;
   Pose pose;
@@ -263,6 +267,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   }
   b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
                     cross_flow_force(cross_flow_, nu_r(1), nu_r(5), kRho);
+  b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
   b[kRudder] = rudder_force(rudder_, nu_r, y(idx::delta), kRho);
   b[kPropulsion].setZero();
   b[kPropulsion](0) = thrust_ - resistance_factor_ * nu_r(0) * std::abs(nu_r(0));

@@ -57,6 +57,8 @@ class HullModel {
   // The linear model's matrices (forces.model = linear).
   const Matrix6& linear_damping() const { return lin_b_; }
   const Matrix6& linear_restoring() const { return lin_c_; }
+  // z_H, the depth of the hull's lateral-force point below G [m].
+  double lateral_force_depth_below_g() const { return lateral_force_z_; }
 
   // Total external force and moment (body axes, about G) at time t and state y; everything but
   // the rigid-body and added-mass inertia. `breakdown`, if given, receives each term.
@@ -82,6 +84,7 @@ class HullModel {
   double z_eq_ = 0, theta_eq_ = 0;
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
+  double lateral_force_z_ = 0;    // z_H: the hull's lateral-force point below G [m]
 };
 
 }  // namespace shipsim::hull
