@@ -234,6 +234,11 @@ std::vector<KeySpec> build_schema() {
        "waterline as a fraction of the draft: its roll moment is K = -z_H Y [-] (0.33-0.35 from "
        "two published 4-DOF data sets, capsize_physics.md 3)",
        number_in(0, 1, false, false)},
+      {"forces.orbital_velocity", "on",
+       "on: the rudder, the propeller and the hull's manoeuvring forces see the incident wave's "
+       "orbital velocity (at the rudder and at the hull's lateral-force point); off: the current "
+       "only",
+       one_of({"on", "off"})},
 
       {"forces.model", "nonlinear",
        "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "

@@ -200,6 +200,7 @@ HullModel::HullModel(const Config& c)
   // The hull's lateral force acts at H, a fraction of the draft below the waterline
   // (capsize_physics.md 3): z_H below G, so its roll moment about G is K = -z_H Y.
   lateral_force_z_ = cg.z() - (1 - c.number("ship.lateral_force_depth")) * part.draft_m;
+  orbital_velocity_ = c.str("forces.orbital_velocity") == "on";
 
   // Propulsion: a constant thrust equal to the calm-water resistance at the service speed.
   PressureForce pf;
@@ -210,6 +211,18 @@ HullModel::HullModel(const Config& c)
   pressure_.integrate(calm, 0.0, pose, pf);
   resistance_factor_ = 0.5 * kRho * pf.wetted_area * c.number("ship.resistance_coefficient");
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
+}
+
+Eigen::Vector3d HullModel::water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
+                                          double x_body, double z_body) const {
+  const Eigen::Vector3d p = pose.position + R * Eigen::Vector3d(x_body, 0.0, z_body);
+  const wave::Kinematics kin(field_);
+  // A point that has left the water takes the velocity at the local surface above or below it
+  // (the exponential decay continued above the surface would grow without bound).
+  const double z = std::max(p.z(), -kin.elevation(p.x(), p.y(), t));
+  double w[3];
+  kin.velocity(p.x(), p.y(), z, t, w);
+  return R.transpose() * Eigen::Vector3d(w[0], w[1], w[2]);
 }
 
 void HullModel::set_wave_field(const wave::WaveField& field) {
@@ -265,10 +278,18 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   } else {
     b[kDiffraction].setZero();
   }
-  b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
-                    cross_flow_force(cross_flow_, nu_r(1), nu_r(5), kRho);
+  // The hull's manoeuvring forces and the rudder see the water moving past them: the incident
+  // wave's orbital velocity (and the current) at the lateral-force point H and at the rudder
+  // (Umeda's surf-riding and broaching models).
+  Vector6 nu_h = nu_r, nu_rud = nu_r;
+  if (orbital_velocity_) {
+    nu_h.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_);
+    nu_rud.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, rudder_.x, rudder_.z);
+  }
+  b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_h(0), nu_h(1), nu_h(5), kRho) +
+                    cross_flow_force(cross_flow_, nu_h(1), nu_h(5), kRho);
   b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
-  b[kRudder] = rudder_force(rudder_, nu_r, y(idx::delta), kRho);
+  b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho);
   b[kPropulsion].setZero();
   b[kPropulsion](0) = thrust_ - resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
 

@@ -85,6 +85,12 @@ class HullModel {
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
   double lateral_force_z_ = 0;    // z_H: the hull's lateral-force point below G [m]
+  bool orbital_velocity_ = true;
+
+  // Water velocity (orbital velocity of the incident wave plus the current) at the body point
+  // (x_body, 0, z_body) relative to G, in body axes.
+  Eigen::Vector3d water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
+                                 double x_body, double z_body) const;
 };
 
 }  // namespace shipsim::hull

@@ -1,6 +1,6 @@
 // The couplings capsize in following and quartering seas needs (issue 12;
 // ../shared/reference/capsize_physics.md): the roll moment of the hull's lateral force (heel in a
-// turn).
+// turn), the wave's orbital velocity at the rudder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,6 +38,14 @@ std::vector<StateSample> run(const Config& config) {
                                      forces, rudder, log);
   EXPECT_EQ(r.exit_code, 0) << r.error;
   return log.states;
+}
+
+StateVector at_rest(const HullModel& m, double u) {
+  StateVector y = StateVector::Zero();
+  y(idx::z) = m.properties().equilibrium_z;
+  y(idx::theta) = m.properties().equilibrium_theta;
+  y(idx::u) = u;
+  return y;
 }
 }  // namespace
 
@@ -78,4 +86,54 @@ TEST(CapsizePhysics, SteadyTurnHeelsOutwardAsTheClassicFormula) {
   EXPECT_LT(phi, 0);    // heel to port: outward
   EXPECT_GT(-phi / classic, 0.4);
   EXPECT_LT(-phi / classic, 1.3);
+}
+
+// A following wave's orbital velocity under the crest runs with the wave, i.e. with the ship:
+// the water passes the rudder slower and the same rudder angle turns the ship less; under the
+// trough the inflow and the yaw moment grow. Before issue 12 the rudder saw the ship's speed only.
+TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
+  {
+    const std::string prop = "rudder";
+    const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6"});
+    HullModel calm(c), waves(c);
+    // lambda = L = 34.5 m following sea, H/lambda = 1/10 (the capsize scenario's wave).
+    const double lambda = 34.5, H = 3.45;
+    const double T = std::sqrt(2 * kPi * lambda / wave::kGravity);
+    waves.set_wave_field(wave::regular_wave(H, T, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));
+    StateVector y = at_rest(calm, 6.0);
+    y(idx::delta) = deg2rad(10);
+    Breakdown b;
+    calm.force(0, y, &b);
+    const double n_calm = b[kRudder](5);
+    ASSERT_GT(n_calm, 0);
+    // Scan one period for the rudder's yaw moment at the crest and trough over the rudder.
+    const double x_rudder = -0.6 - calm.hydrostatics().cg().x();  // rudder_x in the hull file
+    const wave::Kinematics kin(waves.wave_field());
+    double n_crest = 0, n_trough = 0, zmax = -1e9, zmin = 1e9;
+    for (int i = 0; i < 200; ++i) {
+      const double t = T * i / 200;
+      const double zeta = kin.elevation(x_rudder, 0, t);
+      waves.force(t, y, &b);
+      if (zeta > zmax) zmax = zeta, n_crest = b[kRudder](5);
+      if (zeta < zmin) zmin = zeta, n_trough = b[kRudder](5);
+    }
+    std::printf("%s: rudder yaw moment calm %.4g, crest %.4g (%.2f), trough %.4g (%.2f) N m\n",
+                prop.c_str(), n_calm, n_crest, n_crest / n_calm, n_trough, n_trough / n_calm);
+    // Orbital speed under the crest ~ a omega exp(-k d) at the rudder's depth (about 1.35 m
+    // below the calm level plus a): 1.1 m/s against u = 6 m/s; the moment goes with u_R^2, so
+    // drops of 15-40 % are expected; a bound of 10 % leaves room for the slipstream.
+    EXPECT_LT(n_crest, 0.9 * n_calm);
+    EXPECT_GT(n_trough, 1.1 * n_calm);
+  }
+  // Switched off, the rudder does not feel the wave.
+  const Config c = Config::load(kDefault, {"wave.type=none", "forces.orbital_velocity=off"});
+  HullModel waves(c);
+  waves.set_wave_field(wave::regular_wave(3.45, 4.7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));
+  StateVector y = at_rest(waves, 3.0);
+  y(idx::delta) = deg2rad(10);
+  Breakdown b0, b1;
+  HullModel calm(c);
+  calm.force(0, y, &b0);
+  waves.force(0, y, &b1);
+  EXPECT_NEAR(b1[kRudder](5), b0[kRudder](5), 1e-9 * std::abs(b0[kRudder](5)));
 }
