@@ -239,6 +239,32 @@ std::vector<KeySpec> build_schema() {
        "orbital velocity (at the rudder and at the hull's lateral-force point); off: the current "
        "only",
        one_of({"on", "off"})},
+      {"propulsion.model", "propeller",
+       "propeller (Wageningen B-series at constant revolutions set by the self-propulsion point "
+       "at initial.speed_mps, slipstream on the rudder) or constant-thrust (the calm-water "
+       "resistance at initial.speed_mps, the rudder in the open stream)",
+       one_of({"propeller", "constant-thrust"})},
+      {"propeller.diameter_m", "",
+       "propeller diameter D [m]; empty: 0.7 x the design draft (1.85 m on the A-2, the "
+       "reference note's assumed value, capsize_physics.md 4.2)",
+       optional_positive("0.7 x the design draft")},
+      {"propeller.pitch_ratio", "1.0", "pitch ratio P/D of the B-series propeller [-]",
+       number_in(0.5, 1.4, false, false)},
+      {"propeller.blade_area_ratio", "0.55", "expanded blade-area ratio Ae/A0 [-]",
+       number_in(0.3, 1.05, false, false)},
+      {"propeller.blades", "4", "number of blades Z", integer_in(2, 7)},
+      {"propeller.wake_fraction", "0.236",
+       "Taylor wake fraction w (Holtrop & Mennen for the A-2, capsize_physics.md 4.2) [-]",
+       number_in(0, 0.8, false, false)},
+      {"propeller.thrust_deduction", "0.222",
+       "thrust deduction t (Holtrop & Mennen for the A-2, capsize_physics.md 4.2) [-]",
+       number_in(0, 0.8, false, false)},
+      {"propeller.rudder_epsilon", "1.033",
+       "rudder wake ratio epsilon = (1 - w_R)/(1 - w_P) (Seiun Maru, capsize_physics.md 4.3) [-]",
+       positive()},
+      {"propeller.rudder_kappa", "0.676",
+       "slipstream acceleration at the rudder kappa (Seiun Maru, capsize_physics.md 4.3) [-]",
+       number_in(0, 1, false, false)},
 
       {"forces.model", "nonlinear",
        "hull force model: nonlinear (Froude-Krylov and hydrostatics on the instantaneous wetted "

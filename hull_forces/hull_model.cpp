@@ -211,6 +211,25 @@ HullModel::HullModel(const Config& c)
   pressure_.integrate(calm, 0.0, pose, pf);
   resistance_factor_ = 0.5 * kRho * pf.wetted_area * c.number("ship.resistance_coefficient");
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
+  // Or a propeller at the revolutions of the self-propulsion point at the service speed
+  // (capsize_physics.md 4): thrust falls as the ship runs faster, and its slipstream feeds the
+  // rudder.
+  propeller_on_ = c.str("propulsion.model") == "propeller";
+  if (propeller_on_) {
+    propeller_.series.pitch_ratio = c.number("propeller.pitch_ratio");
+    propeller_.series.blade_area_ratio = c.number("propeller.blade_area_ratio");
+    propeller_.series.blades = static_cast<double>(c.integer("propeller.blades"));
+    propeller_.diameter =
+        c.optional_number("propeller.diameter_m").value_or(0.7 * g.design_draft);
+    propeller_.wake = c.number("propeller.wake_fraction");
+    propeller_.thrust_deduction = c.number("propeller.thrust_deduction");
+    propeller_.epsilon = c.number("propeller.rudder_epsilon");
+    propeller_.kappa = c.number("propeller.rudder_kappa");
+    propeller_.eta = rudder_.span > 0 ? std::min(1.0, propeller_.diameter / rudder_.span) : 1.0;
+    propeller_.finish();
+    propeller_.revs = Propeller::self_propulsion_revs(propeller_, props_.service_speed,
+                                                      thrust_, kRho);
+  }
 }
 
 Eigen::Vector3d HullModel::water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
@@ -278,9 +297,9 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   } else {
     b[kDiffraction].setZero();
   }
-  // The hull's manoeuvring forces and the rudder see the water moving past them: the incident
-  // wave's orbital velocity (and the current) at the lateral-force point H and at the rudder
-  // (Umeda's surf-riding and broaching models).
+  // The hull's manoeuvring forces, the propeller and the rudder see the water moving past them:
+  // the incident wave's orbital velocity (and the current) at the lateral-force point H and at
+  // the rudder (Umeda's surf-riding and broaching models).
   Vector6 nu_h = nu_r, nu_rud = nu_r;
   if (orbital_velocity_) {
     nu_h.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_);
@@ -289,9 +308,16 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_h(0), nu_h(1), nu_h(5), kRho) +
                     cross_flow_force(cross_flow_, nu_h(1), nu_h(5), kRho);
   b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
-  b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho);
   b[kPropulsion].setZero();
-  b[kPropulsion](0) = thrust_ - resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
+  if (propeller_on_) {
+    b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho,
+                              propeller_.rudder_inflow(nu_rud(0)));
+    b[kPropulsion](0) = propeller_.hull_thrust(nu_rud(0), kRho);
+  } else {
+    b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho, nu_rud(0));
+    b[kPropulsion](0) = thrust_;
+  }
+  b[kPropulsion](0) -= resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
 
   Vector6 total = Vector6::Zero();
   for (const auto& term : b) total += term;

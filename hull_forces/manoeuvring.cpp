@@ -54,11 +54,16 @@ Vector6 cross_flow_force(const CrossFlow& cf, double vr, double r, double rho) {
 }
 
 Vector6 rudder_force(const Rudder& rd, const Vector6& nu_r, double delta, double rho) {
+  return rudder_force(rd, nu_r, delta, rho, nu_r(0));
+}
+
+Vector6 rudder_force(const Rudder& rd, const Vector6& nu_r, double delta, double rho,
+                     double axial_inflow) {
   Vector6 f = Vector6::Zero();
   if (rd.area <= 0) return f;
-  const double u = nu_r(0), v = nu_r(1), p = nu_r(3), r = nu_r(5);
+  const double v = nu_r(1), p = nu_r(3), r = nu_r(5);
   // Inflow at the rudder: lateral velocity of the point (x_R, 0, z_R) is v + r x_R - p z_R.
-  const double uR = u;
+  const double uR = axial_inflow;
   const double vR = v + r * rd.x - p * rd.z;
   const double U2 = uR * uR + vR * vR;
   if (U2 <= 0) return f;

@@ -118,7 +118,7 @@ if(SHIPSIM_TYPES_JAR)
   set_property(TEST lcm_spy APPEND PROPERTY ENVIRONMENT "SHIPSIM_TYPES_JAR=${SHIPSIM_TYPES_JAR}")
 endif()
 
-# Capsize-physics couplings (issue 12): heel in a turn.
+# Capsize-physics couplings: heel in a turn, orbital velocity at the rudder, the propeller.
 shipsim_unit_test(capsize_physics_test unit/capsize_physics_test.cpp)
 target_link_libraries(capsize_physics_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
 target_include_directories(capsize_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)

@@ -13,6 +13,7 @@
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/linear_model.hpp"
 #include "shipsim/manoeuvring.hpp"
+#include "shipsim/propeller.hpp"
 #include "shipsim/radiation_2d.hpp"
 #include "shipsim/roll_damping.hpp"
 #include "shipsim/ship_state.hpp"
@@ -57,7 +58,10 @@ class HullModel {
   // The linear model's matrices (forces.model = linear).
   const Matrix6& linear_damping() const { return lin_b_; }
   const Matrix6& linear_restoring() const { return lin_c_; }
-  // z_H, the depth of the hull's lateral-force point below G [m].
+  // Propulsion: the propeller in use (propulsion.model = propeller) and z_H, the depth of the
+  // hull's lateral-force point below G [m].
+  bool propeller_on() const { return propeller_on_; }
+  const Propeller& propeller() const { return propeller_; }
   double lateral_force_depth_below_g() const { return lateral_force_z_; }
 
   // Total external force and moment (body axes, about G) at time t and state y; everything but
@@ -84,6 +88,8 @@ class HullModel {
   double z_eq_ = 0, theta_eq_ = 0;
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
+  bool propeller_on_ = false;
+  Propeller propeller_;
   double lateral_force_z_ = 0;    // z_H: the hull's lateral-force point below G [m]
   bool orbital_velocity_ = true;
 

@@ -47,5 +47,9 @@ struct Rudder {
 // alpha_R = delta + atan2(v_R, u_R), F_N = (1/2) rho A U_R^2 f_alpha sin alpha_R,
 // X = -F_N sin delta, Y = -F_N cos delta, applied at the rudder's centre of pressure.
 Vector6 rudder_force(const Rudder& rudder, const Vector6& nu_r, double delta, double rho);
+// The same with the axial inflow speed at the rudder given (e.g. wake and propeller slipstream,
+// capsize_physics.md 4.3) instead of nu_r(0).
+Vector6 rudder_force(const Rudder& rudder, const Vector6& nu_r, double delta, double rho,
+                     double axial_inflow);
 
 }  // namespace shipsim::hull

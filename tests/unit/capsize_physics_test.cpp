@@ -1,6 +1,7 @@
 // The couplings capsize in following and quartering seas needs (issue 12;
 // ../shared/reference/capsize_physics.md): the roll moment of the hull's lateral force (heel in a
-// turn), the wave's orbital velocity at the rudder.
+// turn), the wave's orbital velocity at the rudder, and the propeller (Wageningen B-series at
+// constant revolutions, its slipstream on the rudder).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,8 @@
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/hull_model.hpp"
+#include "shipsim/propeller.hpp"
+#include "shipsim/ship_dynamics.hpp"
 #include "shipsim/simulation.hpp"
 
 using namespace shipsim;
@@ -48,6 +51,54 @@ StateVector at_rest(const HullModel& m, double u) {
   return y;
 }
 }  // namespace
+
+// capsize_physics.md 4.1 verification table (both coefficient listings, 6 digits).
+TEST(Propeller, BSeriesMatchesTheReferenceValues) {
+  BSeriesPropeller b455{1.0, 0.55, 4};
+  EXPECT_NEAR(b455.kt(0.0), 0.42425, 1e-5);
+  EXPECT_NEAR(10 * b455.kq(0.0), 0.61290, 1e-5);
+  EXPECT_NEAR(b455.kt(0.5), 0.26525, 1e-5);
+  EXPECT_NEAR(10 * b455.kq(0.5), 0.41784, 1e-5);
+  EXPECT_NEAR(b455.kt(0.7), 0.18073, 1e-5);
+  EXPECT_NEAR(10 * b455.kq(0.7), 0.30901, 1e-5);
+  EXPECT_NEAR(b455.zero_thrust_j(), 1.0855, 1e-4);
+  BSeriesPropeller b470{1.0, 0.70, 4};
+  EXPECT_NEAR(b470.kt(0.5), 0.27103, 1e-5);
+  EXPECT_NEAR(10 * b470.kq(0.5), 0.43433, 1e-5);
+  BSeriesPropeller b355{0.8, 0.55, 3};
+  EXPECT_NEAR(b355.kt(0.3), 0.23394, 1e-5);
+  EXPECT_NEAR(10 * b355.kq(0.3), 0.30010, 1e-5);
+  // Open-water efficiency eta0 = J K_T / (2 pi K_Q): 0.5052 at J 0.5.
+  EXPECT_NEAR(0.5 * b455.kt(0.5) / (2 * kPi * b455.kq(0.5)), 0.5052, 1e-4);
+}
+
+TEST(Propeller, SlipstreamFollowsMomentumTheory) {
+  Propeller p;
+  p.diameter = 1.85;
+  p.wake = 0.236;
+  p.revs = 4.0;
+  p.finish();
+  const double u = 5.0, up = u * (1 - p.wake);
+  const double J = p.advance_ratio(u);
+  EXPECT_NEAR(J, up / (4.0 * 1.85), 1e-15);
+  const double kt = p.series.kt(J);
+  // Fully in the slipstream (eta = 1) with its full far-field acceleration (kappa = 1):
+  // u_inf = u_P sqrt(1 + 8 K_T / (pi J^2)).
+  p.eta = 1;
+  p.kappa = 1;
+  p.epsilon = 1;
+  EXPECT_NEAR(p.rudder_inflow(u), up * std::sqrt(1 + 8 * kt / (kPi * J * J)), 1e-12);
+  // Outside the slipstream (eta = 0) the rudder sees the wake only, times epsilon.
+  p.eta = 0;
+  p.epsilon = 1.1;
+  EXPECT_NEAR(p.rudder_inflow(u), 1.1 * up, 1e-12);
+  // The self-propulsion revolutions deliver the resistance asked for.
+  const double n = Propeller::self_propulsion_revs(p, 6.0, 3.0e4, 1025.0);
+  p.revs = n;
+  EXPECT_NEAR(p.hull_thrust(6.0, 1025.0) / 3.0e4, 1.0, 1e-9);
+  // At constant revolutions the thrust falls as the ship runs faster.
+  EXPECT_LT(p.hull_thrust(7.0, 1025.0), p.hull_thrust(6.0, 1025.0));
+}
 
 // capsize_physics.md 2: in a steady turn the hull's lateral force, acting below G, heels the
 // ship outward; tan phi = V^2 (KG - KH) / (g R GM), the classic form with KH = d/2 overstating
@@ -92,9 +143,9 @@ TEST(CapsizePhysics, SteadyTurnHeelsOutwardAsTheClassicFormula) {
 // the water passes the rudder slower and the same rudder angle turns the ship less; under the
 // trough the inflow and the yaw moment grow. Before issue 12 the rudder saw the ship's speed only.
 TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
-  {
-    const std::string prop = "rudder";
-    const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6"});
+  for (const std::string prop : {"propeller", "constant-thrust"}) {
+    const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6",
+                                             "propulsion.model=" + prop});
     HullModel calm(c), waves(c);
     // lambda = L = 34.5 m following sea, H/lambda = 1/10 (the capsize scenario's wave).
     const double lambda = 34.5, H = 3.45;
@@ -120,10 +171,13 @@ TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
     std::printf("%s: rudder yaw moment calm %.4g, crest %.4g (%.2f), trough %.4g (%.2f) N m\n",
                 prop.c_str(), n_calm, n_crest, n_crest / n_calm, n_trough, n_trough / n_calm);
     // Orbital speed under the crest ~ a omega exp(-k d) at the rudder's depth (about 1.35 m
-    // below the calm level plus a): 1.1 m/s against u = 6 m/s; the moment goes with u_R^2, so
-    // drops of 15-40 % are expected; a bound of 10 % leaves room for the slipstream.
-    EXPECT_LT(n_crest, 0.9 * n_calm);
-    EXPECT_GT(n_trough, 1.1 * n_calm);
+    // below the calm level plus a): 1.1 m/s against u = 6 m/s. In the open stream the moment
+    // goes with u_R^2: measured 0.61 (crest) and 1.92 (trough) of calm. In the slipstream the
+    // propeller's acceleration (larger at the lower advance ratio) makes up part of the loss:
+    // measured 0.89 and 1.28. The bounds sit just outside each.
+    const bool slip = prop == "propeller";
+    EXPECT_LT(n_crest, (slip ? 0.93 : 0.7) * n_calm);
+    EXPECT_GT(n_trough, (slip ? 1.2 : 1.7) * n_calm);
   }
   // Switched off, the rudder does not feel the wave.
   const Config c = Config::load(kDefault, {"wave.type=none", "forces.orbital_velocity=off"});
@@ -136,4 +190,76 @@ TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
   calm.force(0, y, &b0);
   waves.force(0, y, &b1);
   EXPECT_NEAR(b1[kRudder](5), b0[kRudder](5), 1e-9 * std::abs(b0[kRudder](5)));
+}
+
+// Constant revolutions set by the self-propulsion point: in calm water a ship started 30 %
+// slower accelerates back to the initial speed.
+TEST(CapsizePhysics, ConstantRevolutionsSettleAtTheInitialSpeed) {
+  const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6"});
+  HullModel m(c);
+  ASSERT_TRUE(m.propeller_on());
+  EXPECT_GT(m.propeller().revs, 0);
+  InProcessForces forces(m);
+  ShipDynamics dyn(m.properties(), forces);
+  ode::Mat Y = at_rest(m, 0.7 * 6.0);
+  ode::Mat k1(kStateSize, 1), k2(kStateSize, 1), k3(kStateSize, 1), k4(kStateSize, 1);
+  const double h = 0.1;
+  for (int i = 0; i < 3000; ++i) {  // 300 s, about 20 surge time constants
+    double t = i * h, th = t + h / 2, t1 = t + h;
+    dyn.rhs(1, &t, Y, k1);
+    ode::Mat Ya = Y + h / 2 * k1;
+    dyn.rhs(1, &th, Ya, k2);
+    ode::Mat Yb = Y + h / 2 * k2;
+    dyn.rhs(1, &th, Yb, k3);
+    ode::Mat Yc = Y + h * k3;
+    dyn.rhs(1, &t1, Yc, k4);
+    Y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  std::printf("calm water, constant rpm %.3f 1/s: u after 300 s %.6f m/s (initial 6)\n",
+              m.propeller().revs, Y(idx::u));
+  EXPECT_NEAR(Y(idx::u), 6.0, 1e-3);
+}
+
+// Following waves, dead astern, rudder amidships: the ship gains speed on the wave's down-slope
+// (the Froude-Krylov surge force pushes it forward there) and loses it on the up-slope. At
+// constant revolutions the propeller gives less thrust as the ship speeds up, so the speed
+// gained is smaller than with the old constant thrust: constant thrust makes surf-riding too
+// easy (issue 12, item 3).
+TEST(CapsizePhysics, FollowingSeaSurgeGainIsSmallerAtConstantRevolutions) {
+  double peak[2] = {0, 0}, mean_gain[2] = {0, 0};
+  int i = 0;
+  for (const std::string prop : {"propeller", "constant-thrust"}) {
+    const Config c = Config::load(
+        std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/capsize.ini",
+        {"wave.relative_heading_deg=0", "wave.height_m=1.725", "initial.speed_mps=5.5",
+         "autopilot.law=fixed", "autopilot.rudder_deg=0", "integrator.t_end=120",
+         "propulsion.model=" + prop});
+    const auto states = run(c);
+    // Over the last 60 s: correlation of the surge acceleration with the wave slope under G
+    // (down-slope: the surface falls ahead, d zeta/dx < 0 along the ship's heading).
+    HullModel m(c);
+    const wave::WaveField f = wave::from_config(c);
+    const wave::Kinematics kin(f);
+    double corr = 0, gain = 0;
+    int n = 0;
+    for (std::size_t k = 1; k + 1 < states.size(); ++k) {
+      const auto& s = states[k];
+      if (s.t < 60) continue;
+      const double x = s.y(idx::x), y = s.y(idx::y);
+      const double slope = (kin.elevation(x + 0.5, y, s.t) - kin.elevation(x - 0.5, y, s.t));
+      const double udot = (states[k + 1].y(idx::u) - states[k - 1].y(idx::u)) /
+                          (states[k + 1].t - states[k - 1].t);
+      corr += -slope * udot;
+      peak[i] = std::max(peak[i], s.y(idx::u) - 5.5);
+      gain += s.y(idx::u) - 5.5;
+      ++n;
+    }
+    mean_gain[i] = gain / n;
+    std::printf("%s: peak surge speed gain %.3f m/s, mean %.3f m/s, down-slope correlation %.3g\n",
+                prop.c_str(), peak[i], mean_gain[i], corr / n);
+    EXPECT_GT(corr, 0);  // speed is gained on the down-slope
+    ++i;
+  }
+  EXPECT_LT(peak[0], peak[1]);
+  EXPECT_LT(mean_gain[0], mean_gain[1]);
 }
