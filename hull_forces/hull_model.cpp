@@ -147,10 +147,29 @@ HullModel::HullModel(const Config& c)
     const LinearQuadraticDamping lq = ikeda_linear_quadratic(used);
     b44_ = lq.b1;
     b44q_ = lq.b2;
+    // Ikeda's friction, eddy, wave and lift components depend on the forward speed: a table
+    // over speed, interpolated at the instantaneous |u| (the capsize run goes from 4 to 9 m/s;
+    // the amplitude dependence is in the linear + quadratic fit).
+    ikeda_speed_step_ = std::max(2.5 * props_.service_speed, 10.0) / (kIkedaSpeeds - 1);
+    for (int i = 0; i < kIkedaSpeeds; ++i) {
+      IkedaInput at = used;
+      at.speed = i * ikeda_speed_step_;
+      const LinearQuadraticDamping s = ikeda_linear_quadratic(at);
+      ikeda_b1_[static_cast<std::size_t>(i)] = s.b1;
+      ikeda_b2_[static_cast<std::size_t>(i)] = s.b2;
+    }
+    ikeda_by_speed_ = true;
   }
   b55_ = heave_pitch_source_ == "strip"
              ? strip_.b55
              : 2 * c.number("ship.pitch_damping_ratio") * std::sqrt(M(4, 4) * std::max(c55, 0.0));
+  // Strip theory's heave-pitch coupling -int x b33 dx (zero speed, symmetric); b33 and b55 are
+  // taken at different frequencies, so |b35| is kept below sqrt(b33 b55) to keep the damping
+  // matrix positive semi-definite.
+  if (heave_pitch_source_ == "strip") {
+    const double cap = std::sqrt(b33_ * b55_);
+    b35_ = std::clamp(strip_.b35, -cap, cap);
+  }
 
   diffraction_on_ = c.str("forces.diffraction") == "on";
   diffraction_ = Diffraction(g, lc.draft, cg.x(), cg.z());
@@ -288,9 +307,18 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
     b[kDamping] = -lin_b_ * nu_r;
   } else {
     b[kDamping].setZero();
-    b[kDamping](2) = -b33_ * nu_r(2);
-    b[kDamping](3) = -b44_ * nu_r(3) - b44q_ * nu_r(3) * std::abs(nu_r(3));
-    b[kDamping](4) = -b55_ * nu_r(4);
+    double b44 = b44_, b44q = b44q_;
+    if (ikeda_by_speed_) {
+      const double s = std::abs(nu_r(0)) / ikeda_speed_step_;
+      const int i = std::min(static_cast<int>(s), kIkedaSpeeds - 2);
+      const double f = std::min(s - i, 1.0);
+      const auto k = static_cast<std::size_t>(i);
+      b44 = ikeda_b1_[k] + f * (ikeda_b1_[k + 1] - ikeda_b1_[k]);
+      b44q = ikeda_b2_[k] + f * (ikeda_b2_[k + 1] - ikeda_b2_[k]);
+    }
+    b[kDamping](2) = -b33_ * nu_r(2) - b35_ * nu_r(4);
+    b[kDamping](3) = -b44 * nu_r(3) - b44q * nu_r(3) * std::abs(nu_r(3));
+    b[kDamping](4) = -b55_ * nu_r(4) - b35_ * nu_r(2);
   }
   if (diffraction_on_) {
     b[kDiffraction] = diffraction_.force(t, y, nu_r(0));
@@ -308,6 +336,16 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_h(0), nu_h(1), nu_h(5), kRho) +
                     cross_flow_force(cross_flow_, nu_h(1), nu_h(5), kRho);
   b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
+  if (!linear_) {
+    // Forward-speed added-mass (Munk) terms in surge, heave and pitch, the part of
+    // -C_A(nu) nu (Fossen; capsize_physics.md 7) with no sway or yaw in it: Clarke's derivatives
+    // already hold the sway-yaw part. Together they do no work: u X + w Z + q M = 0.
+    const Matrix6& A = props_.added_mass;
+    const double u = nu_r(0), w = nu_r(2), q = nu_r(4);
+    b[kManoeuvring](0) -= A(2, 2) * w * q;
+    b[kManoeuvring](2) += A(0, 0) * u * q;
+    b[kManoeuvring](4) += (A(2, 2) - A(0, 0)) * u * w;
+  }
   b[kPropulsion].setZero();
   if (propeller_on_) {
     b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho,

@@ -53,6 +53,7 @@ class HullModel {
   // wave damping, `strip_damping` holds it) or "ratios" (fractions of critical).
   double heave_damping() const { return b33_; }
   double pitch_damping() const { return b55_; }
+  double heave_pitch_coupling_damping() const { return b35_; }
   const std::string& heave_pitch_damping_source() const { return heave_pitch_source_; }
   const StripWaveDamping& strip_damping() const { return strip_; }
   // The linear model's matrices (forces.model = linear).
@@ -77,6 +78,12 @@ class HullModel {
   CrossFlow cross_flow_;
   Rudder rudder_;
   double b33_ = 0, b44_ = 0, b44q_ = 0, b55_ = 0;  // damping coefficients
+  double b35_ = 0;                                  // heave-pitch coupling (strip) [N s]
+  // Ikeda's b1, b2 at speeds 0, step, 2 step, ... (roll_damping = ikeda).
+  static constexpr int kIkedaSpeeds = 41;
+  bool ikeda_by_speed_ = false;
+  double ikeda_speed_step_ = 1;
+  std::array<double, kIkedaSpeeds> ikeda_b1_{}, ikeda_b2_{};
   std::string roll_source_, heave_pitch_source_;
   StripWaveDamping strip_;
   IkedaDamping ikeda_;

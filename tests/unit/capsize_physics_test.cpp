@@ -263,3 +263,61 @@ TEST(CapsizePhysics, FollowingSeaSurgeGainIsSmallerAtConstantRevolutions) {
   EXPECT_LT(peak[0], peak[1]);
   EXPECT_LT(mean_gain[0], mean_gain[1]);
 }
+
+// Forward-speed radiation terms (capsize_physics.md 7): the Munk pitch moment (A33 - A11) u w
+// with its surge and heave companions, which together do no work, and strip theory's heave-pitch
+// coupling damping; none of it in sway or yaw (Clarke's derivatives hold those).
+TEST(CapsizePhysics, MunkTermsDoNoWorkAndHeavePitchCouplingIsApplied) {
+  const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6"});
+  HullModel m(c);
+  const Matrix6& A = m.properties().added_mass;
+  StateVector y = at_rest(m, 6.0);
+  y(idx::w) = 0.3;
+  y(idx::q) = 0.02;
+  Breakdown b, b0;
+  m.force(0, y, &b);
+  m.force(0, at_rest(m, 6.0), &b0);
+  const Vector6 munk = b[kManoeuvring] - b0[kManoeuvring];
+  const double scale = (A(2, 2) - A(0, 0)) * 6.0 * 0.3;
+  std::printf("Munk pitch moment %.4g N m at u 6, w 0.3 m/s ((A33 - A11) u = %.3g N m per m/s); "
+              "b35 %.4g N s (b33 %.4g, b55 %.4g)\n",
+              munk(4), (A(2, 2) - A(0, 0)) * 6.0, m.heave_pitch_coupling_damping(),
+              m.heave_damping(), m.pitch_damping());
+  EXPECT_NEAR(munk(4), scale, 1e-9 * scale);
+  EXPECT_GT(munk(4), 0);  // bow-up for w down at speed: destabilising
+  const double power = 6.0 * munk(0) + 0.3 * munk(2) + 0.02 * munk(4);
+  EXPECT_LT(std::abs(power), 1e-12 * std::abs(0.3 * munk(4)));
+  EXPECT_EQ(munk(1), 0);
+  EXPECT_EQ(munk(5), 0);
+  // Coupling damping: Z = -b33 w - b35 q, M = -b35 w - b55 q, b35 = -int x b33 dx (nonzero on a
+  // hull with its stern fuller than its bow).
+  const double b35 = m.heave_pitch_coupling_damping();
+  EXPECT_NE(b35, 0);
+  EXPECT_NEAR(b[kDamping](2) - b0[kDamping](2), -m.heave_damping() * 0.3 - b35 * 0.02,
+              1e-9 * m.heave_damping());
+  EXPECT_NEAR(b[kDamping](4) - b0[kDamping](4), -m.pitch_damping() * 0.02 - b35 * 0.3,
+              1e-9 * m.pitch_damping());
+  EXPECT_LE(b35 * b35, m.heave_damping() * m.pitch_damping());
+}
+
+// Ikeda's roll damping follows the instantaneous speed: a ship started at 6 m/s and now running
+// at 9 m/s damps roll as one started at 9 m/s (both speeds are nodes of the speed tables).
+TEST(CapsizePhysics, IkedaRollDampingFollowsTheInstantaneousSpeed) {
+  const Config c6 = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6",
+                                            "ship.roll_damping=ikeda"});
+  const Config c9 = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=9",
+                                            "ship.roll_damping=ikeda"});
+  HullModel m6(c6), m9(c9);
+  StateVector y = at_rest(m6, 9.0);
+  y(idx::p) = 0.1;
+  Breakdown b6, b9;
+  m6.force(0, y, &b6);
+  m9.force(0, y, &b9);
+  std::printf("roll damping at p 0.1 rad/s, 9 m/s: %.5g N m (model started at 6 m/s), %.5g "
+              "(at 9 m/s); b44 at 6 m/s %.4g, at 9 m/s %.4g N m s\n",
+              b6[kDamping](3), b9[kDamping](3), m6.roll_damping_linear(),
+              m9.roll_damping_linear());
+  EXPECT_NEAR(b6[kDamping](3), b9[kDamping](3), 1e-9 * std::abs(b9[kDamping](3)));
+  // The speed matters (hull lift grows with U): more than 10 % between 6 and 9 m/s.
+  EXPECT_GT(m9.roll_damping_linear(), 1.1 * m6.roll_damping_linear());
+}
