@@ -1,5 +1,5 @@
 # shipsim_logger: reading logs by fingerprint, summaries, CSV, and writing logs (shipsim-run).
-add_library(shipsim_logger log_reader.cpp compare.cpp)
+add_library(shipsim_logger log_reader.cpp compare.cpp manoeuvres.cpp)
 target_include_directories(shipsim_logger PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipsim_logger PUBLIC shipsim_common shipsim_lcmtypes PRIVATE shipsim_warnings)
 # The wire check (header-only) guards every decode of a logged message.

@@ -72,6 +72,9 @@ Summary summarize(const std::string& path) {
   SeqTracker seqs;
   std::vector<std::string> autopilots;
   std::map<std::int64_t, std::int64_t> command_age;  // per interval seq (a repeat counts once)
+  std::map<std::int64_t, ship_state_t> track;        // states by seq (repeats count once)
+  std::optional<wave_field_t> wave;
+  std::optional<hull_properties_t> hull;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -99,6 +102,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel, st.seq);
       s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
       if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
+      track[st.seq] = st;
     } else if (decode(e, ss)) {
       seqs.add(e.channel, ss.seq);
       if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
@@ -117,13 +121,41 @@ Summary summarize(const std::string& path) {
       }
     } else if (decode(e, wf)) {
       seqs.add(e.channel, wf.seq);
+      if (!wave) wave = wf;
     } else if (decode(e, hp)) {
       seqs.add(e.channel, hp.seq);
+      if (!hull) hull = hp;
     } else {
       ++s.bad_messages;
     }
   });
   s.seq_gaps = seqs.gaps();
+  {
+    Track tr;
+    for (const auto& [seq, st] : track) {
+      tr.t.push_back(st.t_s);
+      tr.x.push_back(st.eta[0]);
+      tr.y.push_back(st.eta[1]);
+      tr.psi.push_back(st.eta[5]);
+      tr.u.push_back(st.nu[0]);
+      tr.v.push_back(st.nu[1]);
+      tr.rudder.push_back(st.rudder_rad);
+    }
+    double omega = 0, k = 0, dir = 0, amp = 0;
+    if (wave) {
+      for (int i = 0; i < wave->num_components; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        if (wave->amplitude_m[u] > amp) {
+          amp = wave->amplitude_m[u];
+          omega = wave->omega_radps[u];
+          k = wave->wavenumber_radpm[u];
+          dir = wave->direction_rad[u];
+        }
+      }
+    }
+    s.manoeuvres = analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir,
+                           hull ? hull->rudder_max_angle_rad : 0.0);
+  }
   for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
   if (s.run_info) {
@@ -187,6 +219,33 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("capsized").value(s.capsized);
   j.key("capsize_time_s");
   if (s.capsize_time_s) j.value(*s.capsize_time_s); else j.null();
+  {
+    const Manoeuvres& m = s.manoeuvres;
+    auto opt = [&](const char* name, const std::optional<double>& v) {
+      j.key(name);
+      if (v) j.value(*v); else j.null();
+    };
+    j.key("mechanism").begin_object();
+    j.key("wave_celerity_mps").value(m.celerity_mps);
+    j.key("surf_riding").value(m.surf_riding_t.has_value());
+    opt("surf_riding_time_s", m.surf_riding_t);
+    j.key("broaching").value(m.broaching_t.has_value());
+    opt("broaching_time_s", m.broaching_t);
+    j.key("capsize").value(s.capsized);
+    opt("capsize_time_s", s.capsize_time_s);
+    j.end_object();
+    j.key("turning_circle").begin_object();
+    opt("execute_time_s", m.execute_t);
+    opt("advance_m", m.advance_m);
+    opt("transfer_m", m.transfer_m);
+    opt("tactical_diameter_m", m.tactical_diameter_m);
+    j.key("lpp_m").value(m.lpp_m);
+    j.key("imo_advance_ok");
+    if (m.advance_m && m.lpp_m > 0) j.value(*m.advance_m <= 4.5 * m.lpp_m); else j.null();
+    j.key("imo_tactical_diameter_ok");
+    if (m.tactical_diameter_m && m.lpp_m > 0) j.value(*m.tactical_diameter_m <= 5 * m.lpp_m); else j.null();
+    j.end_object();
+  }
   j.key("end");
   if (s.final_event) {
     j.begin_object();
@@ -270,6 +329,37 @@ void write_text(const Summary& s, std::ostream& out) {
     out << buf;
   } else {
     out << "capsize     none\n";
+  }
+  {
+    // Capsize mechanism (surf-riding: speed along the wave >= 0.95 c; broaching: heading off by
+    // > 30 deg with the rudder hard over) and the turning circle, shipsim/manoeuvres.hpp.
+    const Manoeuvres& m = s.manoeuvres;
+    auto when = [&](const std::optional<double>& t) {
+      if (!t) return std::string("no");
+      std::snprintf(buf, sizeof buf, "at t = %.2f s", *t);
+      return std::string(buf);
+    };
+    if (m.celerity_mps > 0) {
+      char c[32];
+      std::snprintf(c, sizeof c, "%.3f", m.celerity_mps);
+      out << "mechanism   surf-riding " << when(m.surf_riding_t) << " (celerity " << c
+          << " m/s), broaching " << when(m.broaching_t) << ", capsize "
+          << when(s.capsize_time_s) << "\n";
+    }
+    if (m.advance_m) {
+      std::snprintf(buf, sizeof buf,
+                    "turning     advance %.1f m (%.2f L, IMO <= 4.5 L: %s), transfer %.1f m",
+                    *m.advance_m, *m.advance_m / m.lpp_m, *m.advance_m <= 4.5 * m.lpp_m ? "pass" : "fail",
+                    *m.transfer_m);
+      out << buf;
+      if (m.tactical_diameter_m) {
+        std::snprintf(buf, sizeof buf, ", tactical diameter %.1f m (%.2f L, IMO <= 5 L: %s)",
+                      *m.tactical_diameter_m, *m.tactical_diameter_m / m.lpp_m,
+                      *m.tactical_diameter_m <= 5 * m.lpp_m ? "pass" : "fail");
+        out << buf;
+      }
+      out << "\n";
+    }
   }
   if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
   if (s.realtime) {

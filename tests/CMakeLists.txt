@@ -120,5 +120,5 @@ endif()
 
 # Capsize-physics couplings: heel in a turn, orbital velocity at the rudder, the propeller.
 shipsim_unit_test(capsize_physics_test unit/capsize_physics_test.cpp)
-target_link_libraries(capsize_physics_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_link_libraries(capsize_physics_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm shipsim_logger)
 target_include_directories(capsize_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)

@@ -18,6 +18,7 @@
 #include <shipsim/solver_stats_t.hpp>
 
 #include "shipsim/compare.hpp"
+#include "shipsim/manoeuvres.hpp"
 
 namespace shipsim::logs {
 
@@ -65,6 +66,8 @@ struct Summary {
                                        // command was (1 over LCM, 0 in process) [intervals]
   };
   std::optional<Realtime> realtime;
+  // Turning circle and capsize mechanism (shipsim/manoeuvres.hpp).
+  Manoeuvres manoeuvres;
 };
 
 Summary summarize(const std::string& path);

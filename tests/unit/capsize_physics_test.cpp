@@ -12,6 +12,7 @@
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/hull_model.hpp"
+#include "shipsim/manoeuvres.hpp"
 #include "shipsim/propeller.hpp"
 #include "shipsim/ship_dynamics.hpp"
 #include "shipsim/simulation.hpp"
@@ -320,4 +321,52 @@ TEST(CapsizePhysics, IkedaRollDampingFollowsTheInstantaneousSpeed) {
   EXPECT_NEAR(b6[kDamping](3), b9[kDamping](3), 1e-9 * std::abs(b9[kDamping](3)));
   // The speed matters (hull lift grows with U): more than 10 % between 6 and 9 m/s.
   EXPECT_GT(m9.roll_damping_linear(), 1.1 * m6.roll_damping_linear());
+}
+
+// The summary's turning-circle measures on an exact circle of radius R entered at heading 0:
+// advance R and transfer R at 90 deg of heading change, tactical diameter 2R at 180 deg; and the
+// mechanism flags on a ship overtaken by, then riding, a wave.
+TEST(CapsizePhysics, TurningCircleAndMechanismMeasures) {
+  logs::Track tr;
+  const double R = 100, r = 0.05;  // [m], [rad/s]
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 0.1 * i;
+    const double a = t < 10 ? 0.0 : r * (t - 10);
+    tr.t.push_back(t);
+    tr.x.push_back(t < 10 ? 5 * (t - 10) : R * std::sin(a));
+    tr.y.push_back(t < 10 ? 0.0 : R * (1 - std::cos(a)));
+    tr.psi.push_back(a);
+    tr.u.push_back(5);
+    tr.v.push_back(0);
+    tr.rudder.push_back(t < 10 ? 0.0 : deg2rad(35));
+  }
+  const logs::Manoeuvres m = logs::analyse(tr, 34.5, 0, 0, 0, deg2rad(35));
+  ASSERT_TRUE(m.advance_m && m.transfer_m && m.tactical_diameter_m);
+  EXPECT_NEAR(*m.execute_t, 9.9, 1e-9);  // last sample with the rudder amidships
+  // Linear interpolation between 0.1 s samples (0.005 rad of heading apart): chord error R a^2/8.
+  EXPECT_NEAR(*m.advance_m, R + 0.5, 1e-3 * R);  // from the execute point 0.5 m before x = 0
+  EXPECT_NEAR(*m.transfer_m, R, 1e-3 * R);
+  EXPECT_NEAR(*m.tactical_diameter_m, 2 * R, 1e-3 * R);
+  EXPECT_FALSE(m.broaching_t);  // no wave: no broaching
+  // A following wave of celerity 7.34 m/s and a ship accelerating from 5 to 8 m/s at 0.1 m/s^2,
+  // yawing 1 deg/s from t = 20 s with the rudder hard over from t = 40 s.
+  logs::Track w;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 0.1 * i;
+    w.t.push_back(t);
+    w.x.push_back(0);
+    w.y.push_back(0);
+    w.psi.push_back(t < 20 ? 0 : deg2rad(t - 20));
+    w.u.push_back(std::min(5 + 0.1 * t, 8.0));
+    w.v.push_back(0);
+    w.rudder.push_back(t < 40 ? 0 : deg2rad(-35));
+  }
+  const double k = 2 * kPi / 34.5, omega = std::sqrt(wave::kGravity * k);
+  const logs::Manoeuvres b = logs::analyse(w, 34.5, omega, k, 0, deg2rad(35));
+  EXPECT_NEAR(b.celerity_mps, 7.3386, 1e-3);
+  // Speed along the wave u cos(psi) reaches 0.95 c = 6.97 m/s at t = 19.7 s (before the yaw).
+  ASSERT_TRUE(b.surf_riding_t);
+  EXPECT_NEAR(*b.surf_riding_t, 19.8, 0.051);
+  ASSERT_TRUE(b.broaching_t);
+  EXPECT_NEAR(*b.broaching_t, 50.1, 0.051);  // heading 30 deg off at t = 50 s, rudder hard over
 }
