@@ -235,9 +235,9 @@ std::vector<KeySpec> build_schema() {
        "two published 4-DOF data sets, capsize_physics.md 3)",
        number_in(0, 1, false, false)},
       {"forces.orbital_velocity", "on",
-       "on: the rudder, the propeller and the hull's manoeuvring forces see the incident wave's "
-       "orbital velocity (at the rudder and at the hull's lateral-force point); off: the current "
-       "only",
+       "on: the rudder and the propeller see the incident wave's orbital velocity at the rudder, "
+       "the hull's manoeuvring forces its surge component at the lateral-force point (the "
+       "lateral part is in the diffraction force); off: the current only",
        one_of({"on", "off"})},
       {"propulsion.model", "propeller",
        "propeller (Wageningen B-series at constant revolutions set by the self-propulsion point "

@@ -325,12 +325,14 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   } else {
     b[kDiffraction].setZero();
   }
-  // The hull's manoeuvring forces, the propeller and the rudder see the water moving past them:
-  // the incident wave's orbital velocity (and the current) at the lateral-force point H and at
-  // the rudder (Umeda's surf-riding and broaching models).
+  // The propeller and the rudder see the water moving past them: the incident wave's orbital
+  // velocity (and the current) at the rudder (Umeda's surf-riding and broaching models). The
+  // hull's manoeuvring forces take the orbital velocity at H in surge only: the wave's lateral
+  // force on the hull, with its forward-speed part -U d/dx (m_y v_w), is the diffraction term
+  // (ship_physics.md 3.7); Clarke's Y_v (v - v_w) on top would count it twice.
   Vector6 nu_h = nu_r, nu_rud = nu_r;
   if (orbital_velocity_) {
-    nu_h.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_);
+    nu_h(0) = y(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_).x();
     nu_rud.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, rudder_.x, rudder_.z);
   }
   b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_h(0), nu_h(1), nu_h(5), kRho) +

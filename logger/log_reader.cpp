@@ -331,7 +331,7 @@ void write_text(const Summary& s, std::ostream& out) {
     out << "capsize     none\n";
   }
   {
-    // Capsize mechanism (surf-riding: speed along the wave >= 0.95 c; broaching: heading off by
+    // Capsize mechanism (surf-riding: kept its place on the wave for three periods; broaching: heading off by
     // > 30 deg with the rudder hard over) and the turning circle, shipsim/manoeuvres.hpp.
     const Manoeuvres& m = s.manoeuvres;
     auto when = [&](const std::optional<double>& t) {

@@ -53,12 +53,26 @@ Manoeuvres analyse(const Track& tr, double lpp, double wave_omega, double wave_k
 
   // Capsize mechanism.
   if (wave_k > 0) m.celerity_mps = wave_omega / wave_k;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double course_speed_along_wave =
-        tr.u[i] * std::cos(tr.psi[i] - wave_direction) - tr.v[i] * std::sin(tr.psi[i] - wave_direction);
-    if (!m.surf_riding_t && m.celerity_mps > 0 && course_speed_along_wave >= 0.95 * m.celerity_mps) {
-      m.surf_riding_t = tr.t[i];
+  // Surf-riding: captured by the wave, the ship keeps its place on it: from t_i on, for three
+  // wave periods, its distance along the wave's direction stays within half a wave length of
+  // the crest's, D(t) - D(t_i) - c (t - t_i) in [-lambda/2, lambda/2].
+  const double period = wave_omega > 0 ? 2 * kPi / wave_omega : 0;
+  const double half_length = wave_k > 0 ? kPi / wave_k : 0;
+  auto along_wave = [&](std::size_t i) {
+    return tr.x[i] * std::cos(wave_direction) + tr.y[i] * std::sin(wave_direction);
+  };
+  for (std::size_t i = 0; i < n && m.celerity_mps > 0 && !m.surf_riding_t; ++i) {
+    const double d0 = along_wave(i);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double dt = tr.t[j] - tr.t[i];
+      if (std::abs(along_wave(j) - d0 - m.celerity_mps * dt) > half_length) break;
+      if (dt >= 3 * period) {
+        m.surf_riding_t = tr.t[i];
+        break;
+      }
     }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
     if (!m.broaching_t && m.celerity_mps > 0 && std::abs(tr.psi[i] - tr.psi[0]) > 30 * deg && max_rudder > 0 &&
         std::abs(tr.rudder[i]) >= max_rudder - 1 * deg) {
       m.broaching_t = tr.t[i];

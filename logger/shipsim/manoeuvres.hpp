@@ -20,8 +20,9 @@ struct Manoeuvres {
   // approach heading [m].
   std::optional<double> execute_t, advance_m, transfer_m, tactical_diameter_m;
   double lpp_m = 0;
-  // Capsize mechanism: surf-riding when the ship's speed along the dominant wave's direction
-  // reaches 95 % of its celerity; broaching when the heading deviates more than 30 deg from the
+  // Capsize mechanism: surf-riding from the first time after which the ship keeps within half a
+  // wave length of a point moving with the dominant wave's celerity for three wave periods
+  // (captured by the wave); broaching when the heading deviates more than 30 deg from the
   // initial one with the rudder within 1 deg of its limit (hard over), in waves only [s].
   double celerity_mps = 0;
   std::optional<double> surf_riding_t, broaching_t;

@@ -348,25 +348,40 @@ TEST(CapsizePhysics, TurningCircleAndMechanismMeasures) {
   EXPECT_NEAR(*m.transfer_m, R, 1e-3 * R);
   EXPECT_NEAR(*m.tactical_diameter_m, 2 * R, 1e-3 * R);
   EXPECT_FALSE(m.broaching_t);  // no wave: no broaching
-  // A following wave of celerity 7.34 m/s and a ship accelerating from 5 to 8 m/s at 0.1 m/s^2,
-  // yawing 1 deg/s from t = 20 s with the rudder hard over from t = 40 s.
-  logs::Track w;
-  for (int i = 0; i <= 600; ++i) {
-    const double t = 0.1 * i;
-    w.t.push_back(t);
-    w.x.push_back(0);
-    w.y.push_back(0);
-    w.psi.push_back(t < 20 ? 0 : deg2rad(t - 20));
-    w.u.push_back(std::min(5 + 0.1 * t, 8.0));
-    w.v.push_back(0);
-    w.rudder.push_back(t < 40 ? 0 : deg2rad(-35));
-  }
-  const double k = 2 * kPi / 34.5, omega = std::sqrt(wave::kGravity * k);
-  const logs::Manoeuvres b = logs::analyse(w, 34.5, omega, k, 0, deg2rad(35));
+  // A following wave (lambda 34.5 m, c 7.34 m/s, period 4.70 s) and a ship at 5 m/s that from
+  // t = 20 s runs at the celerity, yawing 1 deg/s from t = 40 s with the rudder hard over from
+  // t = 45 s.
+  const double k = 2 * kPi / 34.5, omega = std::sqrt(wave::kGravity * k), c = omega / k;
+  auto track = [&](double u_before, double u_after, bool yaw) {
+    logs::Track w;
+    double x = 0, y = 0;
+    for (int i = 0; i <= 800; ++i) {
+      const double t = 0.1 * i, psi = t < 40 || !yaw ? 0 : deg2rad(t - 40);
+      const double u = t < 20 ? u_before : u_after;
+      w.t.push_back(t);
+      w.x.push_back(x);
+      w.y.push_back(y);
+      w.psi.push_back(psi);
+      w.u.push_back(u);
+      w.v.push_back(0);
+      w.rudder.push_back(t < 45 ? 0 : deg2rad(-35));
+      x += 0.1 * u * std::cos(psi);  // position at the next sample
+      y += 0.1 * u * std::sin(psi);
+    }
+    return logs::analyse(w, 34.5, omega, k, 0, deg2rad(35));
+  };
+  const logs::Manoeuvres b = track(5.0, c, true);
   EXPECT_NEAR(b.celerity_mps, 7.3386, 1e-3);
-  // Speed along the wave u cos(psi) reaches 0.95 c = 6.97 m/s at t = 19.7 s (before the yaw).
+  // Captured from the first time it falls less than lambda/2 = 17.25 m behind before t = 20 s:
+  // 20 - 17.25 / (c - 5) = 12.62 s, the next sample 12.7 s.
   ASSERT_TRUE(b.surf_riding_t);
-  EXPECT_NEAR(*b.surf_riding_t, 19.8, 0.051);
+  EXPECT_NEAR(*b.surf_riding_t, 12.7, 0.051);
   ASSERT_TRUE(b.broaching_t);
-  EXPECT_NEAR(*b.broaching_t, 50.1, 0.051);  // heading 30 deg off at t = 50 s, rudder hard over
+  // The yaw (from t = 40 s at 1 deg/s) passes 30 deg just after t = 70 s, the rudder hard over
+  // since 45 s.
+  EXPECT_NEAR(*b.broaching_t, 70.1, 0.051);
+  // Running straight and overtaking the wave at 9 m/s (1.66 m/s faster: half a length in
+  // 10.4 s < 3 periods), or left behind at 5 m/s, is not surf-riding.
+  EXPECT_FALSE(track(9.0, 9.0, false).surf_riding_t);
+  EXPECT_FALSE(track(5.0, 5.0, false).surf_riding_t);
 }
