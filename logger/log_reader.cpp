@@ -13,6 +13,7 @@
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/wave_field_t.hpp>
 
+#include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
 #include "wire_check.hpp"
@@ -155,6 +156,31 @@ Summary summarize(const std::string& path) {
     }
     s.manoeuvres = analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir,
                            hull ? hull->rudder_max_angle_rad : 0.0);
+    // Zig-zag: a reversal at state i is a change of sign of the command held from it, as in the
+    // autopilot's own test (tests/unit/autopilot_test.cpp).
+    if (s.run_info && !tr.t.empty()) {
+      try {
+        const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
+        if (c.str("autopilot.law") == "zigzag") {
+          const double angle = c.number("autopilot.zigzag_rudder_deg");
+          const double heading = c.optional_number("autopilot.zigzag_heading_deg").value_or(angle);
+          const double start = c.number("autopilot.zigzag_start_s");
+          std::vector<double> cmd, reversals;
+          for (const auto& [seq, st] : track) cmd.push_back(st.rudder_cmd_rad);
+          for (std::size_t i = 1; i + 1 < cmd.size(); ++i) {
+            if (tr.t[i] >= start && cmd[i + 1] * cmd[i] < 0) reversals.push_back(tr.t[i]);
+          }
+          for (double o : autopilot::zigzag_overshoots(tr.t, tr.psi, tr.psi.front(),
+                                                       heading * kPi / 180, reversals)) {
+            s.zigzag_overshoots_deg.push_back(o * 180 / kPi);
+          }
+          s.zigzag_angle_deg = angle;
+          const double v = c.number("initial.speed_mps");
+          if (hull && v > 0) s.length_over_speed_s = hull->lpp_m / v;
+        }
+      } catch (const ConfigError&) {
+      }
+    }
   }
   for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
@@ -244,6 +270,13 @@ void write_json(const Summary& s, std::ostream& out) {
     if (m.advance_m && m.lpp_m > 0) j.value(*m.advance_m <= 4.5 * m.lpp_m); else j.null();
     j.key("imo_tactical_diameter_ok");
     if (m.tactical_diameter_m && m.lpp_m > 0) j.value(*m.tactical_diameter_m <= 5 * m.lpp_m); else j.null();
+    j.end_object();
+    j.key("zigzag").begin_object();
+    j.key("angle_deg").value(s.zigzag_angle_deg);
+    j.key("length_over_speed_s").value(s.length_over_speed_s);
+    j.key("overshoots_deg").begin_array();
+    for (double o : s.zigzag_overshoots_deg) j.value(o);
+    j.end_array();
     j.end_object();
   }
   j.key("end");
@@ -360,6 +393,36 @@ void write_text(const Summary& s, std::ostream& out) {
       }
       out << "\n";
     }
+  }
+  if (!s.zigzag_overshoots_deg.empty()) {
+    // IMO MSC.137(76) 5.4 (recalled, not in the reference notes): 10/10 first overshoot
+    // <= 10 deg (L/V < 10 s), 5 + L/(2V) (10-30 s), 20 (>= 30 s); second 25, 17.5 + 0.75 L/V,
+    // 40; 20/20 first <= 25 deg.
+    const double lv = s.length_over_speed_s;
+    out << "zig-zag     " << s.zigzag_angle_deg << "/" << s.zigzag_angle_deg << " overshoots";
+    for (double o : s.zigzag_overshoots_deg) {
+      std::snprintf(buf, sizeof buf, " %.2f", o);
+      out << buf;
+    }
+    out << " deg";
+    const auto limit = [&](double lo, double mid0, double slope, double hi) {
+      return lv < 10 ? lo : lv >= 30 ? hi : mid0 + slope * lv;
+    };
+    if (std::abs(s.zigzag_angle_deg - 10) < 1e-9 && lv > 0) {
+      const double l1 = limit(10, 5, 0.5, 20), l2 = limit(25, 17.5, 0.75, 40);
+      std::snprintf(buf, sizeof buf, " (L/V %.1f s; IMO first <= %.1f: %s", lv, l1,
+                    s.zigzag_overshoots_deg[0] <= l1 ? "pass" : "fail");
+      out << buf;
+      if (s.zigzag_overshoots_deg.size() > 1) {
+        std::snprintf(buf, sizeof buf, ", second <= %.1f: %s", l2,
+                      s.zigzag_overshoots_deg[1] <= l2 ? "pass" : "fail");
+        out << buf;
+      }
+      out << ")";
+    } else if (std::abs(s.zigzag_angle_deg - 20) < 1e-9) {
+      out << " (IMO first <= 25: " << (s.zigzag_overshoots_deg[0] <= 25 ? "pass" : "fail") << ")";
+    }
+    out << "\n";
   }
   if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
   if (s.realtime) {

@@ -58,6 +58,7 @@ shipsim_net_test(bad_input bad_input.sh)
 shipsim_net_test(follow follow.sh)
 shipsim_net_test(from_log from_log.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
+shipsim_net_test(manoeuvre_summary manoeuvre_summary.sh)
 shipsim_net_test(log_tools log_tools.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)

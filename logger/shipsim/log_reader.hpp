@@ -68,6 +68,10 @@ struct Summary {
   std::optional<Realtime> realtime;
   // Turning circle and capsize mechanism (shipsim/manoeuvres.hpp).
   Manoeuvres manoeuvres;
+  // Zig-zag (autopilot.law = zigzag): overshoot angles after each rudder reversal [deg], the
+  // manoeuvre's angle [deg] and L/V [s] at the initial speed.
+  std::vector<double> zigzag_overshoots_deg;
+  double zigzag_angle_deg = 0, length_over_speed_s = 0;
 };
 
 Summary summarize(const std::string& path);
