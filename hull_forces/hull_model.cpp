@@ -147,10 +147,29 @@ HullModel::HullModel(const Config& c)
     const LinearQuadraticDamping lq = ikeda_linear_quadratic(used);
     b44_ = lq.b1;
     b44q_ = lq.b2;
+    // Ikeda's friction, eddy, wave and lift components depend on the forward speed: a table
+    // over speed, interpolated at the instantaneous |u| (the capsize run goes from 4 to 9 m/s;
+    // the amplitude dependence is in the linear + quadratic fit).
+    ikeda_speed_step_ = std::max(2.5 * props_.service_speed, 10.0) / (kIkedaSpeeds - 1);
+    for (int i = 0; i < kIkedaSpeeds; ++i) {
+      IkedaInput at = used;
+      at.speed = i * ikeda_speed_step_;
+      const LinearQuadraticDamping s = ikeda_linear_quadratic(at);
+      ikeda_b1_[static_cast<std::size_t>(i)] = s.b1;
+      ikeda_b2_[static_cast<std::size_t>(i)] = s.b2;
+    }
+    ikeda_by_speed_ = true;
   }
   b55_ = heave_pitch_source_ == "strip"
              ? strip_.b55
              : 2 * c.number("ship.pitch_damping_ratio") * std::sqrt(M(4, 4) * std::max(c55, 0.0));
+  // Strip theory's heave-pitch coupling -int x b33 dx (zero speed, symmetric); b33 and b55 are
+  // taken at different frequencies, so |b35| is kept below sqrt(b33 b55) to keep the damping
+  // matrix positive semi-definite.
+  if (heave_pitch_source_ == "strip") {
+    const double cap = std::sqrt(b33_ * b55_);
+    b35_ = std::clamp(strip_.b35, -cap, cap);
+  }
 
   diffraction_on_ = c.str("forces.diffraction") == "on";
   diffraction_ = Diffraction(g, lc.draft, cg.x(), cg.z());
@@ -197,6 +216,11 @@ HullModel::HullModel(const Config& c)
   rudder_.z = cg.z() - g.rudder.z;
   if (rudder_.area > 0 && rudder_.span <= 0) c.fail("rudder.span_m", "must be > 0");
 
+  // The hull's lateral force acts at H, a fraction of the draft below the waterline
+  // (capsize_physics.md 3): z_H below G, so its roll moment about G is K = -z_H Y.
+  lateral_force_z_ = cg.z() - (1 - c.number("ship.lateral_force_depth")) * part.draft_m;
+  orbital_velocity_ = c.str("forces.orbital_velocity") == "on";
+
   // Propulsion: a constant thrust equal to the calm-water resistance at the service speed.
   PressureForce pf;
   Pose pose;
@@ -206,6 +230,37 @@ HullModel::HullModel(const Config& c)
   pressure_.integrate(calm, 0.0, pose, pf);
   resistance_factor_ = 0.5 * kRho * pf.wetted_area * c.number("ship.resistance_coefficient");
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
+  // Or a propeller at the revolutions of the self-propulsion point at the service speed
+  // (capsize_physics.md 4): thrust falls as the ship runs faster, and its slipstream feeds the
+  // rudder.
+  propeller_on_ = c.str("propulsion.model") == "propeller";
+  if (propeller_on_) {
+    propeller_.series.pitch_ratio = c.number("propeller.pitch_ratio");
+    propeller_.series.blade_area_ratio = c.number("propeller.blade_area_ratio");
+    propeller_.series.blades = static_cast<double>(c.integer("propeller.blades"));
+    propeller_.diameter =
+        c.optional_number("propeller.diameter_m").value_or(0.7 * g.design_draft);
+    propeller_.wake = c.number("propeller.wake_fraction");
+    propeller_.thrust_deduction = c.number("propeller.thrust_deduction");
+    propeller_.epsilon = c.number("propeller.rudder_epsilon");
+    propeller_.kappa = c.number("propeller.rudder_kappa");
+    propeller_.eta = rudder_.span > 0 ? std::min(1.0, propeller_.diameter / rudder_.span) : 1.0;
+    propeller_.finish();
+    propeller_.revs = Propeller::self_propulsion_revs(propeller_, props_.service_speed,
+                                                      thrust_, kRho);
+  }
+}
+
+Eigen::Vector3d HullModel::water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
+                                          double x_body, double z_body) const {
+  const Eigen::Vector3d p = pose.position + R * Eigen::Vector3d(x_body, 0.0, z_body);
+  const wave::Kinematics kin(field_);
+  // A point that has left the water takes the velocity at the local surface above or below it
+  // (the exponential decay continued above the surface would grow without bound).
+  const double z = std::max(p.z(), -kin.elevation(p.x(), p.y(), t));
+  double w[3];
+  kin.velocity(p.x(), p.y(), z, t, w);
+  return R.transpose() * Eigen::Vector3d(w[0], w[1], w[2]);
 }
 
 void HullModel::set_wave_field(const wave::WaveField& field) {
@@ -252,20 +307,57 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
     b[kDamping] = -lin_b_ * nu_r;
   } else {
     b[kDamping].setZero();
-    b[kDamping](2) = -b33_ * nu_r(2);
-    b[kDamping](3) = -b44_ * nu_r(3) - b44q_ * nu_r(3) * std::abs(nu_r(3));
-    b[kDamping](4) = -b55_ * nu_r(4);
+    double b44 = b44_, b44q = b44q_;
+    if (ikeda_by_speed_) {
+      const double s = std::abs(nu_r(0)) / ikeda_speed_step_;
+      const int i = std::min(static_cast<int>(s), kIkedaSpeeds - 2);
+      const double f = std::min(s - i, 1.0);
+      const auto k = static_cast<std::size_t>(i);
+      b44 = ikeda_b1_[k] + f * (ikeda_b1_[k + 1] - ikeda_b1_[k]);
+      b44q = ikeda_b2_[k] + f * (ikeda_b2_[k + 1] - ikeda_b2_[k]);
+    }
+    b[kDamping](2) = -b33_ * nu_r(2) - b35_ * nu_r(4);
+    b[kDamping](3) = -b44 * nu_r(3) - b44q * nu_r(3) * std::abs(nu_r(3));
+    b[kDamping](4) = -b55_ * nu_r(4) - b35_ * nu_r(2);
   }
   if (diffraction_on_) {
     b[kDiffraction] = diffraction_.force(t, y, nu_r(0));
   } else {
     b[kDiffraction].setZero();
   }
-  b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
-                    cross_flow_force(cross_flow_, nu_r(1), nu_r(5), kRho);
-  b[kRudder] = rudder_force(rudder_, nu_r, y(idx::delta), kRho);
+  // The propeller and the rudder see the water moving past them: the incident wave's orbital
+  // velocity (and the current) at the rudder (Umeda's surf-riding and broaching models). The
+  // hull's manoeuvring forces take the orbital velocity at H in surge only: the wave's lateral
+  // force on the hull, with its forward-speed part -U d/dx (m_y v_w), is the diffraction term
+  // (ship_physics.md 3.7); Clarke's Y_v (v - v_w) on top would count it twice.
+  Vector6 nu_h = nu_r, nu_rud = nu_r;
+  if (orbital_velocity_) {
+    nu_h(0) = y(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_).x();
+    nu_rud.head<3>() = y.segment<3>(idx::u) - water_velocity(t, pose, R, rudder_.x, rudder_.z);
+  }
+  b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_h(0), nu_h(1), nu_h(5), kRho) +
+                    cross_flow_force(cross_flow_, nu_h(1), nu_h(5), kRho);
+  b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
+  if (!linear_) {
+    // Forward-speed added-mass (Munk) terms in surge, heave and pitch, the part of
+    // -C_A(nu) nu (Fossen; capsize_physics.md 7) with no sway or yaw in it: Clarke's derivatives
+    // already hold the sway-yaw part. Together they do no work: u X + w Z + q M = 0.
+    const Matrix6& A = props_.added_mass;
+    const double u = nu_r(0), w = nu_r(2), q = nu_r(4);
+    b[kManoeuvring](0) -= A(2, 2) * w * q;
+    b[kManoeuvring](2) += A(0, 0) * u * q;
+    b[kManoeuvring](4) += (A(2, 2) - A(0, 0)) * u * w;
+  }
   b[kPropulsion].setZero();
-  b[kPropulsion](0) = thrust_ - resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
+  if (propeller_on_) {
+    b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho,
+                              propeller_.rudder_inflow(nu_rud(0)));
+    b[kPropulsion](0) = propeller_.hull_thrust(nu_rud(0), kRho);
+  } else {
+    b[kRudder] = rudder_force(rudder_, nu_rud, y(idx::delta), kRho, nu_rud(0));
+    b[kPropulsion](0) = thrust_;
+  }
+  b[kPropulsion](0) -= resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
 
   Vector6 total = Vector6::Zero();
   for (const auto& term : b) total += term;

@@ -16,6 +16,7 @@
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/wave_field_t.hpp>
 
+#include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
 #include "wire_check.hpp"
@@ -112,6 +113,9 @@ Summary summarize(const std::string& path) {
   SeqTracker seqs;
   std::vector<std::string> autopilots;
   std::map<std::int64_t, std::int64_t> command_age;  // per interval seq (a repeat counts once)
+  std::map<std::int64_t, ship_state_t> track;        // states by seq (repeats count once)
+  std::optional<wave_field_t> wave;
+  std::optional<hull_properties_t> hull;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -141,6 +145,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel, st.seq);
       s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
       if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
+      track[st.seq] = st;
     } else if (decode(e, ss)) {
       seqs.add(e.channel, ss.seq);
       if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
@@ -159,8 +164,10 @@ Summary summarize(const std::string& path) {
       }
     } else if (decode(e, wf)) {
       seqs.add(e.channel, wf.seq);
+      if (!wave) wave = wf;
     } else if (decode(e, hp)) {
       seqs.add(e.channel, hp.seq);
+      if (!hull) hull = hp;
     } else if (decode(e, hg)) {
       seqs.add(e.channel, hg.seq);
     } else {
@@ -168,6 +175,57 @@ Summary summarize(const std::string& path) {
     }
   });
   s.seq_gaps = seqs.gaps();
+  {
+    Track tr;
+    for (const auto& [seq, st] : track) {
+      tr.t.push_back(st.t_s);
+      tr.x.push_back(st.eta[0]);
+      tr.y.push_back(st.eta[1]);
+      tr.psi.push_back(st.eta[5]);
+      tr.u.push_back(st.nu[0]);
+      tr.v.push_back(st.nu[1]);
+      tr.rudder.push_back(st.rudder_rad);
+    }
+    double omega = 0, k = 0, dir = 0, amp = 0;
+    if (wave) {
+      for (int i = 0; i < wave->num_components; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        if (wave->amplitude_m[u] > amp) {
+          amp = wave->amplitude_m[u];
+          omega = wave->omega_radps[u];
+          k = wave->wavenumber_radpm[u];
+          dir = wave->direction_rad[u];
+        }
+      }
+    }
+    s.manoeuvres = analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir,
+                           hull ? hull->rudder_max_angle_rad : 0.0);
+    // Zig-zag: a reversal at state i is a change of sign of the command held from it, as in the
+    // autopilot's own test (tests/unit/autopilot_test.cpp).
+    if (s.run_info && !tr.t.empty()) {
+      try {
+        const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
+        if (c.str("autopilot.law") == "zigzag") {
+          const double angle = c.number("autopilot.zigzag_rudder_deg");
+          const double heading = c.optional_number("autopilot.zigzag_heading_deg").value_or(angle);
+          const double start = c.number("autopilot.zigzag_start_s");
+          std::vector<double> cmd, reversals;
+          for (const auto& [seq, st] : track) cmd.push_back(st.rudder_cmd_rad);
+          for (std::size_t i = 1; i + 1 < cmd.size(); ++i) {
+            if (tr.t[i] >= start && cmd[i + 1] * cmd[i] < 0) reversals.push_back(tr.t[i]);
+          }
+          for (double o : autopilot::zigzag_overshoots(tr.t, tr.psi, tr.psi.front(),
+                                                       heading * kPi / 180, reversals)) {
+            s.zigzag_overshoots_deg.push_back(o * 180 / kPi);
+          }
+          s.zigzag_angle_deg = angle;
+          const double v = c.number("initial.speed_mps");
+          if (hull && v > 0) s.length_over_speed_s = hull->lpp_m / v;
+        }
+      } catch (const ConfigError&) {
+      }
+    }
+  }
   for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
   if (s.run_info) {
@@ -231,6 +289,40 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("capsized").value(s.capsized);
   j.key("capsize_time_s");
   if (s.capsize_time_s) j.value(*s.capsize_time_s); else j.null();
+  {
+    const Manoeuvres& m = s.manoeuvres;
+    auto opt = [&](const char* name, const std::optional<double>& v) {
+      j.key(name);
+      if (v) j.value(*v); else j.null();
+    };
+    j.key("mechanism").begin_object();
+    j.key("wave_celerity_mps").value(m.celerity_mps);
+    j.key("surf_riding").value(m.surf_riding_t.has_value());
+    opt("surf_riding_time_s", m.surf_riding_t);
+    j.key("broaching").value(m.broaching_t.has_value());
+    opt("broaching_time_s", m.broaching_t);
+    j.key("capsize").value(s.capsized);
+    opt("capsize_time_s", s.capsize_time_s);
+    j.end_object();
+    j.key("turning_circle").begin_object();
+    opt("execute_time_s", m.execute_t);
+    opt("advance_m", m.advance_m);
+    opt("transfer_m", m.transfer_m);
+    opt("tactical_diameter_m", m.tactical_diameter_m);
+    j.key("lpp_m").value(m.lpp_m);
+    j.key("imo_advance_ok");
+    if (m.advance_m && m.lpp_m > 0) j.value(*m.advance_m <= 4.5 * m.lpp_m); else j.null();
+    j.key("imo_tactical_diameter_ok");
+    if (m.tactical_diameter_m && m.lpp_m > 0) j.value(*m.tactical_diameter_m <= 5 * m.lpp_m); else j.null();
+    j.end_object();
+    j.key("zigzag").begin_object();
+    j.key("angle_deg").value(s.zigzag_angle_deg);
+    j.key("length_over_speed_s").value(s.length_over_speed_s);
+    j.key("overshoots_deg").begin_array();
+    for (double o : s.zigzag_overshoots_deg) j.value(o);
+    j.end_array();
+    j.end_object();
+  }
   j.key("end");
   if (s.final_event) {
     j.begin_object();
@@ -315,6 +407,67 @@ void write_text(const Summary& s, std::ostream& out) {
     out << buf;
   } else {
     out << "capsize     none\n";
+  }
+  {
+    // Capsize mechanism (surf-riding: kept its place on the wave for three periods; broaching: heading off by
+    // > 30 deg with the rudder hard over) and the turning circle, shipsim/manoeuvres.hpp.
+    const Manoeuvres& m = s.manoeuvres;
+    auto when = [&](const std::optional<double>& t) {
+      if (!t) return std::string("no");
+      std::snprintf(buf, sizeof buf, "at t = %.2f s", *t);
+      return std::string(buf);
+    };
+    if (m.celerity_mps > 0) {
+      char c[32];
+      std::snprintf(c, sizeof c, "%.3f", m.celerity_mps);
+      out << "mechanism   surf-riding " << when(m.surf_riding_t) << " (celerity " << c
+          << " m/s), broaching " << when(m.broaching_t) << ", capsize "
+          << when(s.capsize_time_s) << "\n";
+    }
+    if (m.advance_m) {
+      std::snprintf(buf, sizeof buf,
+                    "turning     advance %.1f m (%.2f L, IMO <= 4.5 L: %s), transfer %.1f m",
+                    *m.advance_m, *m.advance_m / m.lpp_m, *m.advance_m <= 4.5 * m.lpp_m ? "pass" : "fail",
+                    *m.transfer_m);
+      out << buf;
+      if (m.tactical_diameter_m) {
+        std::snprintf(buf, sizeof buf, ", tactical diameter %.1f m (%.2f L, IMO <= 5 L: %s)",
+                      *m.tactical_diameter_m, *m.tactical_diameter_m / m.lpp_m,
+                      *m.tactical_diameter_m <= 5 * m.lpp_m ? "pass" : "fail");
+        out << buf;
+      }
+      out << "\n";
+    }
+  }
+  if (!s.zigzag_overshoots_deg.empty()) {
+    // IMO MSC.137(76) 5.4 (recalled, not in the reference notes): 10/10 first overshoot
+    // <= 10 deg (L/V < 10 s), 5 + L/(2V) (10-30 s), 20 (>= 30 s); second 25, 17.5 + 0.75 L/V,
+    // 40; 20/20 first <= 25 deg.
+    const double lv = s.length_over_speed_s;
+    out << "zig-zag     " << s.zigzag_angle_deg << "/" << s.zigzag_angle_deg << " overshoots";
+    for (double o : s.zigzag_overshoots_deg) {
+      std::snprintf(buf, sizeof buf, " %.2f", o);
+      out << buf;
+    }
+    out << " deg";
+    const auto limit = [&](double lo, double mid0, double slope, double hi) {
+      return lv < 10 ? lo : lv >= 30 ? hi : mid0 + slope * lv;
+    };
+    if (std::abs(s.zigzag_angle_deg - 10) < 1e-9 && lv > 0) {
+      const double l1 = limit(10, 5, 0.5, 20), l2 = limit(25, 17.5, 0.75, 40);
+      std::snprintf(buf, sizeof buf, " (L/V %.1f s; IMO first <= %.1f: %s", lv, l1,
+                    s.zigzag_overshoots_deg[0] <= l1 ? "pass" : "fail");
+      out << buf;
+      if (s.zigzag_overshoots_deg.size() > 1) {
+        std::snprintf(buf, sizeof buf, ", second <= %.1f: %s", l2,
+                      s.zigzag_overshoots_deg[1] <= l2 ? "pass" : "fail");
+        out << buf;
+      }
+      out << ")";
+    } else if (std::abs(s.zigzag_angle_deg - 20) < 1e-9) {
+      out << " (IMO first <= 25: " << (s.zigzag_overshoots_deg[0] <= 25 ? "pass" : "fail") << ")";
+    }
+    out << "\n";
   }
   if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
   if (s.realtime) {

@@ -70,6 +70,7 @@ shipsim_net_test(lua_autopilot lua_autopilot.sh)
 shipsim_net_test(viewer_page viewer_page.sh)
 shipsim_net_test(viewer_live viewer_live.sh)
 set_tests_properties(viewer_page viewer_live PROPERTIES SKIP_RETURN_CODE 77)
+shipsim_net_test(manoeuvre_summary manoeuvre_summary.sh)
 shipsim_net_test(log_tools log_tools.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
@@ -146,3 +147,8 @@ add_test(NAME slurm_campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integratio
 set_tests_properties(slurm_campaign PROPERTIES
   ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
   TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Capsize-physics couplings: heel in a turn, orbital velocity at the rudder, the propeller.
+shipsim_unit_test(capsize_physics_test unit/capsize_physics_test.cpp)
+target_link_libraries(capsize_physics_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm shipsim_logger)
+target_include_directories(capsize_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)

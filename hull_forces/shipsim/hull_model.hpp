@@ -13,6 +13,7 @@
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/linear_model.hpp"
 #include "shipsim/manoeuvring.hpp"
+#include "shipsim/propeller.hpp"
 #include "shipsim/radiation_2d.hpp"
 #include "shipsim/roll_damping.hpp"
 #include "shipsim/ship_state.hpp"
@@ -52,11 +53,17 @@ class HullModel {
   // wave damping, `strip_damping` holds it) or "ratios" (fractions of critical).
   double heave_damping() const { return b33_; }
   double pitch_damping() const { return b55_; }
+  double heave_pitch_coupling_damping() const { return b35_; }
   const std::string& heave_pitch_damping_source() const { return heave_pitch_source_; }
   const StripWaveDamping& strip_damping() const { return strip_; }
   // The linear model's matrices (forces.model = linear).
   const Matrix6& linear_damping() const { return lin_b_; }
   const Matrix6& linear_restoring() const { return lin_c_; }
+  // Propulsion: the propeller in use (propulsion.model = propeller) and z_H, the depth of the
+  // hull's lateral-force point below G [m].
+  bool propeller_on() const { return propeller_on_; }
+  const Propeller& propeller() const { return propeller_; }
+  double lateral_force_depth_below_g() const { return lateral_force_z_; }
 
   // Total external force and moment (body axes, about G) at time t and state y; everything but
   // the rigid-body and added-mass inertia. `breakdown`, if given, receives each term.
@@ -71,6 +78,12 @@ class HullModel {
   CrossFlow cross_flow_;
   Rudder rudder_;
   double b33_ = 0, b44_ = 0, b44q_ = 0, b55_ = 0;  // damping coefficients
+  double b35_ = 0;                                  // heave-pitch coupling (strip) [N s]
+  // Ikeda's b1, b2 at speeds 0, step, 2 step, ... (roll_damping = ikeda).
+  static constexpr int kIkedaSpeeds = 41;
+  bool ikeda_by_speed_ = false;
+  double ikeda_speed_step_ = 1;
+  std::array<double, kIkedaSpeeds> ikeda_b1_{}, ikeda_b2_{};
   std::string roll_source_, heave_pitch_source_;
   StripWaveDamping strip_;
   IkedaDamping ikeda_;
@@ -82,6 +95,15 @@ class HullModel {
   double z_eq_ = 0, theta_eq_ = 0;
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
+  bool propeller_on_ = false;
+  Propeller propeller_;
+  double lateral_force_z_ = 0;    // z_H: the hull's lateral-force point below G [m]
+  bool orbital_velocity_ = true;
+
+  // Water velocity (orbital velocity of the incident wave plus the current) at the body point
+  // (x_body, 0, z_body) relative to G, in body axes.
+  Eigen::Vector3d water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
+                                 double x_body, double z_body) const;
 };
 
 }  // namespace shipsim::hull
