@@ -95,7 +95,7 @@ max_growth=$(awk -F'|' 'NF > 6 { g = $7 + 0; if (g > m) m = g } END { print m + 
 samples=$(($(wc -l < "$rss_csv") - 1))
 json=$(cat "$out/summary.json")
 field() { grep -o "\"$1\":[^,}]*" <<< "$json" | head -n 1 | cut -d: -f2; }
-sim_t=$(grep -o '"final_state":{"t":[^,]*' <<< "$json" | cut -d: -f3)
+sim_t=$(grep -o '"final_state":{"t_s":[^,]*' <<< "$json" | cut -d: -f3)
 wall=$(field wall_s)
 states=$(field states)
 trips=$(field force_round_trips)

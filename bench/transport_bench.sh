@@ -42,7 +42,7 @@ for i in $(seq 1 "$repeats"); do
   num wall_s "$tmp/run$i/summary.json" >> "$tmp/run_wall"
 done
 calls=$(num force_round_trips "$tmp/launch1/summary.json")
-simulated=$(grep -o '"final_state":{"t":[0-9.]*' "$tmp/launch1/summary.json" | cut -d: -f3)
+simulated=$(grep -o '"final_state":{"t_s":[0-9.]*' "$tmp/launch1/summary.json" | cut -d: -f3)
 lw=$(median < "$tmp/launch_wall"); lt=$(median < "$tmp/launch_total"); rw=$(median < "$tmp/run_wall")
 
 out="$root/docs/results/transport.md"

@@ -10,3 +10,5 @@ target_compile_definitions(shipsim_common PUBLIC SHIPSIM_VERSION="${PROJECT_VERS
 add_library(shipsim_lcm lcm/lcm_node.cpp)
 target_include_directories(shipsim_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lcm)
 target_link_libraries(shipsim_lcm PUBLIC shipsim_common shipsim_lcmtypes PRIVATE shipsim_warnings)
+# Where the default scenario and hull are found when a build tree is not under the checkout.
+target_compile_definitions(shipsim_common PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

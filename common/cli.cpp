@@ -9,29 +9,59 @@ namespace po = boost::program_options;
 
 CommandLine parse_command_line(int argc, char** argv, const std::string& program,
                                const std::string& purpose, const po::options_description& extra,
-                               bool needs_config) {
+                               bool needs_config, bool scenario_options,
+                               const po::options_description& hidden_extra) {
   CommandLine cl;
+  std::string scenario_opt, config_opt, positional;
   po::options_description common("Common options");
-  common.add_options()
-      ("help,h", "print this help and exit")
-      ("list-keys", "print every scenario key with its default and meaning, and exit")
-      ("config", po::value<std::string>(&cl.config_file), "scenario file (INI)")
-      ("set", po::value<std::vector<std::string>>(&cl.overrides)->composing(),
-       "override a scenario key: --set section.key=value (repeatable)")
-      ("lcm-url", po::value<std::string>(&cl.lcm_url),
-       "LCM URL (default: $SHIPSIM_LCM_URL, then $LCM_DEFAULT_URL)")
-      ("check", "validate the configuration, print nothing and exit");
+  common.add_options()("help,h", "print this help and exit");
+  if (scenario_options) {
+    common.add_options()
+        ("scenario", po::value<std::string>(&scenario_opt),
+         "scenario file (INI); may also be given as the one positional argument. Without one, "
+         "the built-in defaults (scenarios/default.ini's values, the hull found beside the "
+         "binaries)")
+        ("config", po::value<std::string>(&config_opt), "the same as --scenario")
+        ("set", po::value<std::vector<std::string>>(&cl.overrides)->composing(),
+         "override a scenario key: --set section.key=value (repeatable)")
+        ("list-keys", "print every scenario key with its default and meaning, and exit")
+        ("check", "validate the configuration, print nothing and exit");
+  }
+  common.add_options()("lcm-url", po::value<std::string>(&cl.lcm_url),
+                       "LCM URL (default: $SHIPSIM_LCM_URL, then $LCM_DEFAULT_URL)");
   po::options_description all;
   all.add(common).add(extra);
+  po::options_description hidden;
+  hidden.add_options()("positional-scenario", po::value<std::string>(&positional));
+  po::options_description parsed;
+  parsed.add(all).add(hidden).add(hidden_extra);
+  po::positional_options_description pos;
+  if (scenario_options) pos.add("positional-scenario", 1);
   try {
-    po::store(po::command_line_parser(argc, argv).options(all).run(), cl.vm);
+    po::store(po::command_line_parser(argc, argv).options(parsed).positional(pos).run(), cl.vm);
     po::notify(cl.vm);
+    // --scenario, --config and a positional scenario name one file: two different ones are a
+    // mistake, not a silent choice.
+    for (const std::string* named : {&scenario_opt, &config_opt, &positional}) {
+      if (named->empty()) continue;
+      if (!cl.config_file.empty() && cl.config_file != *named) {
+        std::cerr << program << ": two scenarios given ('" << cl.config_file << "' and '"
+                  << *named << "'): give one, as --scenario FILE or as the positional argument\n";
+        std::exit(2);
+      }
+      cl.config_file = *named;
+    }
   } catch (const po::error& e) {
     std::cerr << program << ": " << e.what() << " (see --help)\n";
     std::exit(2);
   }
   if (cl.vm.count("help")) {
-    std::cout << "Usage: " << program << " [options]\n" << purpose << "\n\n" << all << "\n";
+    // A purpose that starts with its own usage lines (several commands) replaces the generic one.
+    if (purpose.rfind("Usage:", 0) != 0) {
+      std::cout << "Usage: " << program << (scenario_options ? " [SCENARIO] [options]" : " [options]")
+                << "\n";
+    }
+    std::cout << purpose << "\n\n" << all << "\n";
     std::exit(0);
   }
   if (cl.vm.count("list-keys")) {

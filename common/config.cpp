@@ -550,12 +550,33 @@ std::filesystem::path Config::path(const std::string& key) const {
   std::filesystem::path p(v.text);
   if (p.is_absolute() || v.text.find(':') != std::string::npos) return p;  // absolute or built-in
   if (v.is_default) {
-    // Defaults are relative to a scenario in scenarios/: resolve against the scenario file, if any.
-    const auto base = file_.empty() ? std::filesystem::current_path()
+    // Defaults are relative to a scenario in scenarios/: resolve against the scenario file, if any,
+    // else against the scenarios/ directory that belongs to the running binary (any working
+    // directory works).
+    const auto base = file_.empty() ? default_scenario_dir()
                                     : std::filesystem::absolute(file_).parent_path();
     return (base / p).lexically_normal();
   }
   return (v.base_dir / p).lexically_normal();
+}
+
+std::filesystem::path default_scenario_dir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> candidates;
+  if (const char* d = std::getenv("SHIPSIM_DATA_DIR")) candidates.push_back(fs::path(d) / "scenarios");
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / ".." / "share" / "shipsim" / "scenarios");  // installed
+    candidates.push_back(exe.parent_path() / ".." / ".." / "scenarios");  // build/bin of a checkout
+  }
+#ifdef SHIPSIM_SOURCE_DIR
+  candidates.push_back(fs::path(SHIPSIM_SOURCE_DIR) / "scenarios");  // a build tree elsewhere
+#endif
+  for (const auto& c : candidates) {
+    if (fs::is_regular_file(c / "default.ini", ec)) return fs::weakly_canonical(c, ec);
+  }
+  return fs::current_path();
 }
 
 std::string Config::origin(const std::string& key) const { return value(key).origin; }

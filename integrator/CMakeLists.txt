@@ -14,7 +14,8 @@ target_link_libraries(shipsim_integrator PRIVATE SUNDIALS::cvode SUNDIALS::arkod
 
 # The process network's master clock.
 add_executable(shipsim-integrator node/main.cpp)
-target_link_libraries(shipsim-integrator PRIVATE shipsim_integrator shipsim_lcm shipsim_warnings)
+target_link_libraries(shipsim-integrator PRIVATE shipsim_integrator shipsim_lcm shipsim_wave
+  shipsim_warnings)  # shipsim_wave: the wave elevation at G in each state
 
 # The same libraries in one process, writing the same log format.
 add_executable(shipsim-run run/main.cpp)

@@ -19,6 +19,15 @@ bool on_grid(double x, double h) {
 }
 }  // namespace
 
+namespace {
+std::string interruption_message(double t, double t_end) {
+  std::ostringstream msg;
+  msg.precision(10);
+  msg << "interrupted by a signal at t = " << t << " s of t_end = " << t_end << " s";
+  return msg.str();
+}
+}  // namespace
+
 RunSettings RunSettings::from_config(const Config& c) {
   RunSettings s;
   s.scenario = c.str("scenario.name");
@@ -59,6 +68,19 @@ RunSettings RunSettings::from_config(const Config& c) {
   if (!s.fixed && !integ->supports_error_estimation()) {
     c.fail("integrator.mode", "method " + s.method +
                                   " has no error estimate, so it runs in fixed-step mode only");
+  }
+  // Absurd step counts are refused before anything runs (docs/USER_GUIDE.md, "Step counts").
+  if (s.fixed && s.t_end / s.h > kMaxFixedSteps) {
+    std::ostringstream m;
+    m << "t_end / h = " << s.t_end / s.h << " fixed steps; at most " << kMaxFixedSteps
+      << " are allowed (raise integrator.h or lower integrator.t_end)";
+    c.fail("integrator.h", m.str());
+  }
+  if (s.t_end / s.output_dt > kMaxOutputSamples) {
+    std::ostringstream m;
+    m << "t_end / output_dt = " << s.t_end / s.output_dt << " logged states; at most "
+      << kMaxOutputSamples << " are allowed (raise integrator.output_dt)";
+    c.fail("integrator.output_dt", m.str());
   }
   if (s.fixed && !on_grid(s.output_dt, s.h)) {
     c.fail("integrator.output_dt", "must be a whole multiple of integrator.h = " +
@@ -120,8 +142,20 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
                   RealtimePacer::WallClock{[] { return Clock::now(); },
                                            [&rudder](Clock::time_point t) { rudder.idle_until(t); }});
   }
+  const auto interrupted = [&] { return s.interrupted && s.interrupted(); };
+  // The stop condition of advance_to: capsize, or an interruption (told apart below).
   const auto capsized = [&](double, const ode::Vec& y) {
-    return std::abs(y(idx::phi)) > s.capsize_roll;
+    return std::abs(y(idx::phi)) > s.capsize_roll || interrupted();
+  };
+  const auto record_interruption = [&](std::int64_t seq) {
+    result.interrupted = true;
+    result.exit_code = 130;
+    result.error = interruption_message(integ->time(), s.t_end);
+    sample.seq = seq;
+    sample.t = integ->time();
+    sample.y = integ->state();
+    recorder.state(sample);
+    recorder.event({RunEvent::kInterrupted, true, integ->time(), "integrator", result.error});
   };
   std::string node = "integrator";
   try {
@@ -137,6 +171,13 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       if (sample.t >= s.t_end - 1e-9) {
         recorder.event({RunEvent::kEnd, true, sample.t, "integrator",
                         "reached t_end = " + std::to_string(s.t_end) + " s"});
+        break;
+      }
+      if (interrupted()) {
+        result.interrupted = true;
+        result.exit_code = 130;
+        result.error = interruption_message(sample.t, s.t_end);
+        recorder.event({RunEvent::kInterrupted, true, sample.t, "integrator", result.error});
         break;
       }
       node = "autopilot";
@@ -190,6 +231,10 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
             << ", h|lambda| = " << w.h_lambda << ")";
         recorder.event({RunEvent::kStiffness, false, w.t, "integrator", msg.str()});
       }
+      if (!reached && interrupted() && std::abs(integ->state()(idx::phi)) <= s.capsize_roll) {
+        record_interruption(k + 1);
+        break;
+      }
       if (!reached) {
         // Capsize: locate the crossing of |roll| by linear interpolation between the two steps.
         const double p0 = std::abs(integ->previous_state()(idx::phi));
@@ -212,6 +257,16 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
       }
     }
   } catch (const NodeError& e) {
+    if (interrupted()) {
+      // A node stopped by the same signal (its wait cut short) is the interruption, not an error.
+      result.interrupted = true;
+      result.exit_code = 130;
+      result.error = interruption_message(integ->time(), s.t_end);
+      recorder.event({RunEvent::kInterrupted, true, integ->time(), "integrator", result.error});
+      result.t_final = integ->time();
+      result.y_final = integ->state();
+      return result;
+    }
     result.exit_code = 1;
     result.error = e.what();
     recorder.event({RunEvent::kError, true, integ->time(), e.node(), e.what()});

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <charconv>
+#include <fstream>
 #include <stdexcept>
 
 #include <lcm/lcm-cpp.hpp>
@@ -67,7 +69,32 @@ struct SeqTracker {
 
 }  // namespace
 
+std::string event_kind_name(int kind) {
+  switch (kind) {
+    case 0: return "end";
+    case 1: return "capsize";
+    case 2: return "error";
+    case 3: return "stiffness";
+    case 4: return "info";
+    case 5: return "interrupted";  // RunEvent::kInterrupted
+    default: return "unknown";
+  }
+}
+
+void require_lcm_log(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open the log");
+  unsigned char b[4] = {0, 0, 0, 0};
+  f.read(reinterpret_cast<char*>(b), 4);
+  if (f.gcount() == 0) return;  // an empty log: a run that recorded nothing
+  // Every event of an LCM log starts with the sync word 0xEDA1DA01 (big-endian).
+  if (f.gcount() < 4 || b[0] != 0xED || b[1] != 0xA1 || b[2] != 0xDA || b[3] != 0x01) {
+    throw ConfigError(path + ": not an LCM log (it does not start with an LCM event's sync word)");
+  }
+}
+
 Summary summarize(const std::string& path) {
+  require_lcm_log(path);
   Summary s;
   SeqTracker seqs;
   std::vector<std::string> autopilots;
@@ -77,6 +104,8 @@ Summary summarize(const std::string& path) {
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
       solver_stats_t::getHash(), event_t::getHash(),          run_info_t::getHash()};
   for_each_event(path, [&](const RawEvent& e) {
+    // lcm-logger records LCM's own self-test on start-up: not part of the run.
+    if (e.channel == "LCM_SELF_TEST") return;
     ++s.messages[e.channel];
     const std::int64_t fp = fingerprint(e.data, e.size);
     if (!known.count(fp)) {
@@ -137,6 +166,7 @@ Summary summarize(const std::string& path) {
       s.t_end_s = 0;  // a log of another version: keep what we can
     }
   }
+  s.interrupted = s.final_event && s.final_event->kind == 5;  // RunEvent::kInterrupted
   if (s.final_event && s.final_event->kind == event_t::CAPSIZE) {
     s.capsized = true;
     s.capsize_time_s = s.final_event->t_s;
@@ -173,11 +203,25 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("t_end_s").value(s.t_end_s);
   j.key("final_state");
   if (s.final_state) {
+    // Lengths in m, velocities in m/s, angles in deg, angular rates in deg/s: one unit per
+    // quantity family across the summary (docs/USER_GUIDE.md, "The summary").
+    const auto& f = *s.final_state;
     j.begin_object();
-    j.key("t").value(s.final_state->t_s);
-    j.key("eta").array(s.final_state->eta, 6);
-    j.key("nu").array(s.final_state->nu, 6);
-    j.key("rudder_rad").value(s.final_state->rudder_rad);
+    j.key("t_s").value(f.t_s);
+    j.key("x_m").value(f.eta[0]);
+    j.key("y_m").value(f.eta[1]);
+    j.key("z_m").value(f.eta[2]);
+    j.key("roll_deg").value(rad2deg(f.eta[3]));
+    j.key("pitch_deg").value(rad2deg(f.eta[4]));
+    j.key("yaw_deg").value(rad2deg(f.eta[5]));
+    j.key("u_mps").value(f.nu[0]);
+    j.key("v_mps").value(f.nu[1]);
+    j.key("w_mps").value(f.nu[2]);
+    j.key("roll_rate_degps").value(rad2deg(f.nu[3]));
+    j.key("pitch_rate_degps").value(rad2deg(f.nu[4]));
+    j.key("yaw_rate_degps").value(rad2deg(f.nu[5]));
+    j.key("rudder_deg").value(rad2deg(f.rudder_rad));
+    j.key("wave_elevation_m").value(f.wave_elevation_m);
     j.end_object();
   } else {
     j.null();
@@ -185,12 +229,14 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("states").value(s.states);
   j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
   j.key("capsized").value(s.capsized);
+  j.key("interrupted").value(s.interrupted);
   j.key("capsize_time_s");
   if (s.capsize_time_s) j.value(*s.capsize_time_s); else j.null();
   j.key("end");
   if (s.final_event) {
     j.begin_object();
-    j.key("kind").value(static_cast<int>(s.final_event->kind));
+    j.key("kind").value(event_kind_name(s.final_event->kind));
+    j.key("t_s").value(s.final_event->t_s);
     j.key("node").value(s.final_event->node);
     j.key("message").value(s.final_event->message);
     j.end_object();
@@ -271,7 +317,10 @@ void write_text(const Summary& s, std::ostream& out) {
   } else {
     out << "capsize     none\n";
   }
-  if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
+  if (s.final_event) {
+    out << "end         " << event_kind_name(s.final_event->kind) << ", " << s.final_event->node
+        << ": " << s.final_event->message << "\n";
+  }
   if (s.realtime) {
     const auto& r = *s.realtime;
     std::snprintf(buf, sizeof buf,
@@ -323,14 +372,24 @@ void csv_text(std::ostream& out, const std::string& v) {
 }  // namespace
 
 void write_csv(const std::string& path, const std::string& channel, std::ostream& out) {
+  // The shortest text that reads back to the same double (0.1, not 0.10000000000000001).
   auto num = [&](double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out << buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.write(buf, r.ptr - buf);
   };
   auto sep_num = [&](double v) {
     out << ',';
     num(v);
+  };
+  // A field whose message value -1 means "none" (solver_stats_t): an empty CSV field.
+  auto sep_opt = [&](double v) {
+    out << ',';
+    if (v >= 0) num(v);
+  };
+  auto sep_opt_int = [&](int v) {
+    out << ',';
+    if (v >= 0) out << v;
   };
   bool header = false;
   // One table, one type: the first tabulable message's. Anything else published on the channel
@@ -352,13 +411,14 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
     event_t ev;
     if (decode(e, st)) {
       begin_table("seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
-                  "r_radps,rudder_rad,rudder_cmd_rad");
+                  "r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m");
       out << st.seq << ',';
       num(st.t_s);
       for (double v : st.eta) sep_num(v);
       for (double v : st.nu) sep_num(v);
       sep_num(st.rudder_rad);
       sep_num(st.rudder_cmd_rad);
+      sep_num(st.wave_elevation_m);
       out << '\n';
     } else if (decode(e, ss)) {
       begin_table("seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"
@@ -368,23 +428,25 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
                   "implicit_steps,last_switch_t_s,last_switch_to,last_switch_test,rudder_seq,"
                   "realtime_factor,late_s,overruns,worst_overrun_s,wall_step_s,wall_total_s");
       out << ss.seq << ',';
-      num(static_cast<double>(ss.utime) * 1e-6);
+      num(static_cast<double>(ss.utime) / 1e6);  // exact on the grid: 100000 us -> 0.1
       out << ',' << ss.method;
       sep_num(ss.h_s);
       out << ',' << ss.steps << ',' << ss.rejected_steps << ',' << ss.f_evals << ','
           << ss.force_calls << ',' << ss.jacobian_evals << ',' << ss.lu_decompositions << ','
           << ss.newton_iterations;
-      sep_num(ss.mean_convergence_rate);
-      sep_num(ss.error_norm);
-      sep_num(ss.h_lambda);
+      sep_opt(ss.mean_convergence_rate);
+      sep_opt(ss.error_norm);
+      sep_opt(ss.h_lambda);
       out << ',' << int(ss.stiff_eigen) << ',' << int(ss.stiff_beta) << ',' << ss.stiff_eigen_steps
           << ',' << ss.stiff_beta_steps;
-      sep_num(ss.stiff_eigen_first_t_s);
-      sep_num(ss.stiff_beta_first_t_s);
+      sep_opt(ss.stiff_eigen_first_t_s);
+      sep_opt(ss.stiff_beta_first_t_s);
       sep_num(ss.max_h_lambda);
-      out << ',' << int(ss.method_active) << ',' << ss.switches << ',' << ss.implicit_steps;
-      sep_num(ss.last_switch_t_s);
-      out << ',' << int(ss.last_switch_to) << ',';
+      sep_opt_int(int(ss.method_active));
+      out << ',' << ss.switches << ',' << ss.implicit_steps;
+      sep_opt(ss.last_switch_t_s);
+      sep_opt_int(int(ss.last_switch_to));
+      out << ',';
       csv_text(out, ss.last_switch_test);
       out << ',' << ss.rudder_seq;
       sep_num(ss.realtime_factor);
@@ -397,7 +459,7 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
     } else if (decode(e, rc)) {
       begin_table("seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot");
       out << rc.seq << ',';
-      num(static_cast<double>(rc.utime) * 1e-6);
+      num(static_cast<double>(rc.utime) / 1e6);
       sep_num(rc.rudder_cmd_rad);
       sep_num(rc.heading_ref_rad);
       out << ',';

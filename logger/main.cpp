@@ -28,8 +28,10 @@ using namespace shipsim;
 namespace {
 
 const char* kUsage =
-    "Usage: shipsim-log COMMAND LOG [options]\n"
-    "  summary LOG [--json]                 what the run did\n"
+    "Usage: shipsim-log COMMAND [LOG...] [options]\n"
+    "Reads the logs of shipsim-run and shipsim-launch (any channel names: messages are told by\n"
+    "their type fingerprint). Commands:\n"
+    "  summary LOG [--json]                 what the run did (the same as DIR/summary.json)\n"
     "  csv LOG --channel NAME               SHIPSIM_STATE, SHIPSIM_SOLVER_STATS, SHIPSIM_RUDDER_CMD or\n"
     "                                       SHIPSIM_EVENT as CSV (a header of names with units)\n"
     "  info LOG                             the resolved configuration as a scenario file\n"
@@ -39,12 +41,18 @@ const char* kUsage =
     "  plot LOG --out DIR                   PNG figures drawn by gnuplot\n"
     "  follow [--lcm-url URL] [--every N] [--silence S]\n"
     "                                       a live table of a running network, every N-th state\n"
-    "                                       (default 10); ends with the run, or after S s of silence";
+    "                                       (default 10); ends with the run, or after S s of silence\n"
+    "Examples:\n"
+    "  shipsim-log summary out/capsize/run.lcmlog\n"
+    "  shipsim-log compare out/a/run.lcmlog out/ref/run.lcmlog --signals roll,wave_elevation\n"
+    "Exit status: 0, 2 bad input (also a file that is not an LCM log), 3 gaps found, 1 other "
+    "failures.";
 
 void require_log(const std::string& path) {
   if (path.empty()) throw ConfigError("expected a log file (see --help)");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(path + ": no such log file");
+  logs::require_lcm_log(path);
 }
 
 int cmd_info(const std::string& log) {
@@ -58,7 +66,7 @@ int cmd_info(const std::string& log) {
             << ri->method << ", transport " << ri->transport << ", shipsim " << ri->version
             << ", seed " << ri->seed << "\n";
   if (!s.autopilot.empty()) std::cout << "# answered by: " << s.autopilot << "\n";
-  std::cout << "# Rerun: shipsim-launch --scenario THIS_FILE (or shipsim-run --config THIS_FILE)\n"
+  std::cout << "# Rerun: shipsim-launch --scenario THIS_FILE (or shipsim-run --scenario THIS_FILE)\n"
             << c.to_ini();
   return 0;
 }
@@ -273,9 +281,6 @@ int main(int argc, char** argv) {
   int every = 10;
   po::options_description own("shipsim-log options");
   own.add_options()
-      ("command", po::value<std::string>(&command),
-       "summary | csv | info | gaps | compare | plot")
-      ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "the .lcmlog file(s)")
       ("json", "summary, gaps, compare: JSON")
       ("channel", po::value<std::string>(&ch), "csv: the channel to tabulate")
       ("signals", po::value<std::string>(&signals),
@@ -285,10 +290,14 @@ int main(int argc, char** argv) {
       ("out", po::value<std::string>(&out_dir), "plot: output directory")
       ("every", po::value<int>(&every), "follow: print every N-th state (default 10)")
       ("silence", po::value<double>(&silence), "follow: give up after this long without a message [s]");
+  // The command and the logs: positional words, not options (and not in --help's option list).
+  po::options_description words;
+  words.add_options()
+      ("command", po::value<std::string>(&command), "")
+      ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "");
   // Positional form: shipsim-log COMMAND LOG [LOG] [options]
-  const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out", "--config",
-                                            "--set", "--lcm-url", "--command", "--log",
-                                            "--every", "--silence"};
+  const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out",
+                                            "--lcm-url", "--every", "--silence"};
   std::vector<std::string> args = {argv[0]};
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -305,7 +314,8 @@ int main(int argc, char** argv) {
   }
   std::vector<char*> ptrs;
   for (auto& a : args) ptrs.push_back(a.data());
-  auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog, kUsage, own, false);
+  auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog, kUsage, own, false,
+                               false, words);
   return guarded_main(prog, [&]() -> int {
     if (command.empty()) throw ConfigError("expected a command and a log (see --help)");
     if (command == "follow") {

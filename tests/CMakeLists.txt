@@ -59,6 +59,9 @@ shipsim_net_test(follow follow.sh)
 shipsim_net_test(from_log from_log.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
 shipsim_net_test(log_tools log_tools.sh)
+# The front doors (issue 17): one option family, defaults from any directory, one-line refusals,
+# warnings, interruption keeping the log and the summary, help, summary and CSV formats.
+shipsim_net_test(front_doors front_doors.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
 target_link_libraries(blowup_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)

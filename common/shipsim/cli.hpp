@@ -1,4 +1,5 @@
-// The command line every shipsim process shares: --help, --config FILE, --set section.key=value,
+// The command line every shipsim process shares: --help, --scenario FILE (alias --config FILE, or
+// the one positional argument), --set section.key=value,
 // --lcm-url URL, --check (validate and exit), --list-keys. Errors are one line and exit status 2.
 #pragma once
 
@@ -23,11 +24,15 @@ struct CommandLine {
 
 // Parses argv. `extra` adds the program's own options. On --help/--list-keys prints and exits 0;
 // on any error prints "<program>: <message>" and exits 2. With `needs_config` false the scenario is
-// not loaded (tools that read logs).
+// not loaded (tools that read logs). With `scenario_options` false the scenario options (--scenario,
+// --config, --set, --check, --list-keys) are not offered at all. A scenario is named by --scenario
+// FILE, its alias --config FILE, or one positional argument (two different ones: exit 2).
+// `hidden_extra` options are parsed but not listed by --help.
 CommandLine parse_command_line(int argc, char** argv, const std::string& program,
                                const std::string& purpose,
                                const boost::program_options::options_description& extra = {},
-                               bool needs_config = true);
+                               bool needs_config = true, bool scenario_options = true,
+                               const boost::program_options::options_description& hidden_extra = {});
 
 // Runs `body`, turning a ConfigError into one line and exit 2, any other exception into one line and
 // exit 1.

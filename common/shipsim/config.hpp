@@ -76,6 +76,12 @@ class Config {
   std::map<std::string, Value> values_;
 };
 
+// The directory of the default scenario (default.ini) and the reference against which default
+// paths resolve when no scenario file is given: $SHIPSIM_DATA_DIR/scenarios, else
+// BIN/../share/shipsim/scenarios (installed), else BIN/../../scenarios (build/bin of a checkout),
+// else the source tree's scenarios/ the library was built from; the working directory last.
+std::filesystem::path default_scenario_dir();
+
 // Converts degrees at the edges; everything inside is SI radians.
 constexpr double kPi = 3.14159265358979323846;
 constexpr double deg2rad(double d) { return d * kPi / 180.0; }

@@ -1,7 +1,9 @@
 // A small streaming JSON writer for the tools' --json output (no dependency for a few hundred lines
-// of output). Doubles are written with 17 significant digits so values round-trip exactly.
+// of output). Doubles are written as the shortest text that reads back to the same double
+// (std::to_chars), so 0.1 is "0.1" and every value round-trips exactly.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -32,8 +34,8 @@ class JsonWriter {
       out_ << "null";
     } else {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.17g", v);
-      out_ << buf;
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      out_.write(buf, r.ptr - buf);
     }
     return *this;
   }

@@ -92,28 +92,41 @@ int main(int argc, char** argv) {
   const std::string purpose =
       "Hydrostatic particulars and the GZ curve (constant displacement, free sinkage) of a hull,\n"
       "in calm water or on a wave crest or trough (incident pressure with the Smith effect, as\n"
-      "the simulation uses).";
+      "the simulation uses). With --scenario FILE the hull, draft, KG and stations are the\n"
+      "scenario's (each option given overrides it).\n"
+      "Example: shipsim-hydrostatics --scenario scenarios/capsize.ini --heel 0,10,...,80";
   auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
+    // A scenario gives the hull, its draft, KG and stations; an explicit option overrides each.
+    std::optional<double> scenario_draft, scenario_kg;
+    if (!cl.config_file.empty() || !cl.overrides.empty()) {
+      const Config c = Config::load(cl.config_file, cl.overrides);
+      if (hull_spec.empty()) hull_spec = c.path("ship.hull").string();
+      if (!vm.count("stations")) stations = static_cast<int>(c.integer("ship.stations"));
+      scenario_draft = c.optional_number("ship.draft_m");
+      scenario_kg = c.optional_number("ship.kg_m");
+    }
     // Every mistake is one line naming the option and what is allowed (exit 2).
-    if (hull_spec.empty()) throw ConfigError("--hull is required: a hull file or a built-in spec");
+    if (hull_spec.empty()) {
+      throw ConfigError("--hull is required (or --scenario FILE): a hull file or a built-in spec");
+    }
     if (stations < 3 || stations > 401) {
       throw ConfigError("--stations " + std::to_string(stations) + ": expected 3..401");
     }
     if (points < 3 || points > 200) {
       throw ConfigError("--points-per-side " + std::to_string(points) + ": expected 3..200");
     }
-    const bool by_draft = vm.count("draft") > 0, by_volume = vm.count("displacement") > 0;
+    const bool from_scenario = !cl.config_file.empty() || !cl.overrides.empty();
+    const bool by_volume = vm.count("displacement") > 0;
+    const bool by_draft = vm.count("draft") > 0 || (from_scenario && !by_volume);
     if (by_draft == by_volume) {
       throw ConfigError(std::string(by_draft ? "--draft and --displacement were both given"
                                              : "neither --draft nor --displacement was given") +
                         ": give --draft T [m] or --displacement V [m^3]");
     }
-    if (!vm.count("kg")) throw ConfigError("--kg is required: the height of G above the keel [m]");
-    const double kg = vm["kg"].as<double>();
-    if (!(kg > 0) || !std::isfinite(kg)) {
-      throw ConfigError("--kg " + num(kg) + ": expected a height > 0 [m]");
+    if (!vm.count("kg") && !from_scenario) {
+      throw ConfigError("--kg is required: the height of G above the keel [m]");
     }
     const std::vector<double> heels = parse_heels(heel_text);
     const bool free_trim = vm.count("free-trim") > 0;
@@ -147,10 +160,14 @@ int main(int argc, char** argv) {
     }
 
     const hull::HullGeometry g = hull::load_hull(hull_spec, ".", stations, points);
+    const double kg = vm.count("kg") ? vm["kg"].as<double>() : scenario_kg.value_or(g.kg);
+    if (!(kg > 0) || !std::isfinite(kg)) {
+      throw ConfigError("--kg " + num(kg) + ": expected a height > 0 [m]");
+    }
     hull::LoadingCondition lc;
     lc.kg = kg;
     if (by_draft) {
-      lc.draft = vm["draft"].as<double>();
+      lc.draft = vm.count("draft") ? vm["draft"].as<double>() : scenario_draft.value_or(g.design_draft);
       if (!(lc.draft > 0) || !(lc.draft < g.depth)) {
         throw ConfigError("--draft " + num(lc.draft) + ": expected a draft > 0 and below the " +
                           "depth " + num(g.depth) + " m of " + g.source);

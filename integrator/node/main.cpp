@@ -20,10 +20,12 @@
 #include <shipsim/force_request_t.hpp>
 #include <shipsim/hull_properties_t.hpp>
 #include <shipsim/rudder_cmd_t.hpp>
+#include <shipsim/wave_field_t.hpp>
 
 #include "hull_properties_message.hpp"
 #include "message_recorder.hpp"
 #include "shipsim/cli.hpp"
+#include "shipsim/wave_message.hpp"
 
 namespace {
 
@@ -255,9 +257,10 @@ int main(int argc, char** argv) {
                                "The master clock: integrates the ship over LCM (lock-step, or paced to "
                                "the wall clock with run.realtime_factor).");
   return guarded_main(prog, [&]() -> int {
-    const RunSettings settings = RunSettings::from_config(cl.config);
+    RunSettings settings = RunSettings::from_config(cl.config);
     if (cl.check_only) return 0;
     install_stop_handlers();
+    settings.interrupted = [] { return stop_requested(); };  // the run ends with its log complete
     const Timing timing{cl.config.number("run.rpc_retry_s"), cl.config.number("run.node_timeout_s")};
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "integrator");
@@ -273,8 +276,26 @@ int main(int argc, char** argv) {
       if (!have_props) props = received;
       have_props = true;
     });
-    if (!node.wait_until([&] { return have_props; }, startup)) {
+    // The sea, for the wave elevation at G each state carries (shipsim-wave latches it).
+    wave::WaveField sea;
+    bool have_sea = false;
+    node.subscribe<wave_field_t>(channel::kWaveField, [&](const wave_field_t& m) {
+      if (have_sea) return;
+      wave::WaveField f;
+      if (!wave::from_message(m, f)) {
+        node.reject(channel::kWaveField, "invalid wave field");
+        return;
+      }
+      sea = std::move(f);
+      have_sea = true;
+    });
+    if (!node.wait_until([&] { return have_props && have_sea; }, startup)) {
       if (stop_requested()) return 1;
+      if (have_props) {
+        std::cerr << prog << ": error: no " << channel::kWaveField
+                  << " from wave_model (shipsim-wave) within " << startup << " s\n";
+        return 1;
+      }
       std::cerr << prog << ": error: no " << channel::kHullProperties
                 << " from hull_forces (shipsim-hull) within " << startup << " s\n";
       return 1;
@@ -287,9 +308,12 @@ int main(int argc, char** argv) {
         },
         "lcm", cl.config.integer("run.seed"));
     recorder.set_method(settings.method);
+    recorder.set_wave_field(sea);
     const RunResult r = run_simulation(settings, cl.config, props, forces, rudder, recorder);
     node.report_rejected(std::cerr, prog);
-    if (r.exit_code != 0) {
+    if (r.interrupted) {
+      std::cerr << prog << ": " << r.error << "\n";
+    } else if (r.exit_code != 0) {
       std::cerr << prog << ": error: " << r.error << "\n";
     } else if (r.capsized) {
       std::cout << prog << ": capsized at t = " << r.capsize_time << " s\n";

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include "lcm_node.hpp"
 #include "shipsim/simulation.hpp"
+#include "shipsim/wave_field.hpp"
 
 namespace shipsim {
 
@@ -54,7 +56,13 @@ class MessageRecorder final : public Recorder {
     m.config_ini = c.to_ini();
     emit(channel::kRunInfo, m);
   }
-  void state(const StateSample& s) override { emit(channel::kState, to_message(s)); }
+  void state(const StateSample& s) override {
+    ship_state_t m = to_message(s);
+    // The incident-wave elevation at G's horizontal position (up positive), from the same sea
+    // the hull forces see (the decoded SHIPSIM_WAVE_FIELD in both transports).
+    if (sea_) m.wave_elevation_m = sea_->elevation(m.eta[0], m.eta[1], m.t_s);
+    emit(channel::kState, m);
+  }
   void stats(const IntervalStats& s) override {
     const ode::Statistics& st = *s.stats;
     solver_stats_t m{};
@@ -107,6 +115,9 @@ class MessageRecorder final : public Recorder {
     emit(channel::kEvent, m);
   }
   void set_method(const std::string& m) { method_ = m; }
+  // The sea whose elevation at G each state carries; without one the field stays 0. `field` must
+  // outlive the recorder.
+  void set_wave_field(const wave::WaveField& field) { sea_.emplace(field); }
 
   template <class Msg>
   void emit(const std::string& ch, const Msg& m) {
@@ -122,6 +133,7 @@ class MessageRecorder final : public Recorder {
   std::string method_;
   std::int64_t event_seq_ = 0;
   std::vector<std::uint8_t> buffer_;
+  std::optional<wave::Kinematics> sea_;
 };
 
 }  // namespace shipsim

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,6 +31,14 @@ struct RunSettings {
   double capsize_roll = 1.2;  // [rad]
   double realtime_factor = 0;  // run.realtime_factor: 0 lock-step, else simulated s per wall s
   ode::SolverOptions solver;
+  // Asked at every step and every control instant: true ends the run at once with an
+  // "interrupted" event (SIGINT/SIGTERM in shipsim-run and shipsim-integrator), the log kept.
+  std::function<bool()> interrupted;
+  // The most fixed steps (t_end / h) and output samples (t_end / output_dt) a scenario may ask
+  // for: beyond these a run would not end in any useful time or its log would not fit on a disk
+  // (10^8 steps of the default ship take about a day; 10^7 states are about 2.5 GB of log).
+  static constexpr double kMaxFixedSteps = 1e8;
+  static constexpr double kMaxOutputSamples = 1e7;
   // Validates the [integrator] and [run] keys (method names, the step grid); throws ConfigError.
   static RunSettings from_config(const Config& c);
 };
@@ -57,7 +66,7 @@ struct IntervalStats {
 };
 
 struct RunEvent {
-  enum Kind : int { kEnd = 0, kCapsize = 1, kError = 2, kStiffness = 3, kInfo = 4 };
+  enum Kind : int { kEnd = 0, kCapsize = 1, kError = 2, kStiffness = 3, kInfo = 4, kInterrupted = 5 };
   Kind kind = kInfo;
   bool final = false;
   double t = 0;
@@ -96,8 +105,9 @@ class RudderSource {
 };
 
 struct RunResult {
-  int exit_code = 0;  // 0: end or capsize; 1: error
+  int exit_code = 0;  // 0: end or capsize; 1: error; 130: interrupted
   bool capsized = false;
+  bool interrupted = false;
   double capsize_time = 0;
   double t_final = 0;
   StateVector y_final = StateVector::Zero();

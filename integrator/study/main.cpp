@@ -116,7 +116,6 @@ int main(int argc, char** argv) {
   bool adaptive = false, json = false, refine = false;
   po::options_description own("shipsim-study options");
   own.add_options()
-      ("scenario", po::value<std::string>(&scenario), "scenario file (required)")
       ("methods", po::value<std::string>(&methods_arg),
        "all, or a comma-separated list of integration methods (default all)")
       ("h", po::value<double>(&h), "fixed step [s] (default: the scenario's integrator.h)")
@@ -131,8 +130,11 @@ int main(int argc, char** argv) {
       ("json", po::bool_switch(&json), "print study.json on stdout");
   auto cl = parse_command_line(argc, argv, prog,
                                "Runs a scenario with every integration method and compares them "
-                               "(the paper's Tables 1 and 2, time consumption, figures).",
+                               "(the paper's Tables 1 and 2, time consumption, figures).\n"
+                               "Example: shipsim-study scenarios/capsize.ini --methods rk4,radau-iia-3 "
+                               "--out out/study",
                                own, false);
+  scenario = cl.config_file;  // --scenario, --config or the positional scenario
   return guarded_main(prog, [&]() -> int {
     // Everything is validated before anything runs or is written.
     if (scenario.empty()) throw ConfigError("--scenario FILE is required");

@@ -43,6 +43,7 @@ struct Summary {
   std::optional<ship_state_t> final_state;
   double max_abs_roll_deg = 0;
   bool capsized = false;
+  bool interrupted = false;  // the run was stopped by a signal (its last event, kind 5)
   std::optional<double> capsize_time_s;
   std::optional<event_t> final_event;
   std::optional<solver_stats_t> last_stats;
@@ -52,7 +53,8 @@ struct Summary {
   std::int64_t states = 0;
   std::map<std::string, std::int64_t> messages;   // per channel
   std::map<std::string, std::int64_t> seq_gaps;   // missing sequence numbers per channel
-  std::int64_t unknown_messages = 0;              // fingerprint of no shipsim type
+  std::int64_t unknown_messages = 0;              // fingerprint of no shipsim type (LCM's own
+                                                  // LCM_SELF_TEST messages are not counted)
   std::int64_t bad_messages = 0;                  // known fingerprint, failed to decode
   // Real-time mode (run.realtime_factor > 0; absent in lock-step), from the SOLVER_STATS.
   struct Realtime {
@@ -67,7 +69,13 @@ struct Summary {
   std::optional<Realtime> realtime;
 };
 
+// Throws ConfigError for a file that is not an LCM log (a non-empty file whose first bytes are
+// not an LCM event's sync word), std::runtime_error if it cannot be opened.
 Summary summarize(const std::string& path);
+// "end", "capsize", "error", "stiffness", "info", "interrupted" (event_t.kind), else "unknown".
+std::string event_kind_name(int kind);
+// Checks that `path` starts like an LCM log (or is empty); throws ConfigError naming it otherwise.
+void require_lcm_log(const std::string& path);
 void write_json(const Summary& s, std::ostream& out);
 void write_text(const Summary& s, std::ostream& out);
 

@@ -23,7 +23,7 @@ wait $injector
 irc=$?
 check "injector finished while the run was under way (rc $irc: $(cat "$TMP/inject.err"))" [ "$irc" = 0 ]
 check "run under garbage: exit 0 (was $rc; $(tail -n 3 "$TMP/dirty.err"))" [ "$rc" = 0 ]
-check "run under garbage: reached t_end" grep -q '"final_state":{"t":60,' "$TMP/dirty/summary.json"
+check "run under garbage: reached t_end" grep -q '"final_state":{"t_s":60,' "$TMP/dirty/summary.json"
 
 # The trajectory: every state the integrator published (each seq once: a re-sent state is logged
 # twice), without the injected ones, which all carry a NaN or an infinity.

@@ -27,6 +27,6 @@ check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(lef
 "$BIN/shipsim-log" summary "$TMP/run/run.lcmlog" --json > "$TMP/summary.json"
 check "the log reads cleanly" [ $? = 0 ]
 check "its last event is the error from hull_forces" \
-  grep -q '"end":{"kind":2,"node":"hull_forces"' "$TMP/summary.json"
+  grep -q '"end":{"kind":"error","t_s":[^,]*,"node":"hull_forces"' "$TMP/summary.json"
 check "the launcher still wrote summary.json" cmp -s "$TMP/summary.json" "$TMP/run/summary.json"
 finish

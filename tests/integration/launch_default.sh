@@ -12,7 +12,7 @@ check "summary.json equals the log's summary" cmp -s "$TMP/run/summary.json" "$T
 for ch in WAVE_FIELD HULL_PROPERTIES FORCE_REQUEST FORCE_REPLY STATE RUDDER_CMD SOLVER_STATS EVENT RUN_INFO; do
   check "the log holds SHIPSIM_$ch" grep -q "\"SHIPSIM_$ch\":[1-9]" "$TMP/run/summary.json"
 done
-check "the run reached t_end = 60 s" grep -q '"final_state":{"t":60,' "$TMP/run/summary.json"
+check "the run reached t_end = 60 s" grep -q '"final_state":{"t_s":60,' "$TMP/run/summary.json"
 check "no seq gaps" bash -c "! grep -o '\"seq_gaps\":{[^}]*}' '$TMP/run/summary.json' | grep -q ':[1-9]'"
 check "transport is lcm" grep -q '"transport":"lcm"' "$TMP/run/summary.json"
 check "every force call went over LCM" bash -c \

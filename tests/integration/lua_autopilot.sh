@@ -11,7 +11,7 @@ name="lua-test $TMP"
   --autopilot "'$LUA_AP' --name '$name'" > "$TMP/stdout" 2> "$TMP/stderr"
 rc=$?
 check "launch with the Lua autopilot: exit status 0 (was $rc; $(tail -n 3 "$TMP/stderr"))" [ "$rc" = 0 ]
-check "the run reached t_end = 30 s" grep -q '"final_state":{"t":30,' "$TMP/lua/summary.json"
+check "the run reached t_end = 30 s" grep -q '"final_state":{"t_s":30,' "$TMP/lua/summary.json"
 check "the summary names the Lua autopilot" grep -qF "\"autopilot\":\"$name\"" "$TMP/lua/summary.json"
 "$BIN/shipsim-log" csv "$TMP/lua/run.lcmlog" --channel SHIPSIM_RUDDER_CMD > "$TMP/cmd.csv"
 answers=$(tail -n +2 "$TMP/cmd.csv" | cut -d, -f1 | sort -un | wc -l)
@@ -44,7 +44,7 @@ check "silent autopilot: exit status 1 (was $rc)" [ "$rc" = 1 ]
 check "silent autopilot: the error names it ($(tail -n 1 "$TMP/stderr2"))" grep -q "autopilot silent" "$TMP/stderr2"
 check "silent autopilot: stopped within 5 s (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }'
 check "silent autopilot: the log ends with the error event" \
-  grep -q '"end":{"kind":2,"node":"autopilot"' "$TMP/silent/summary.json"
+  grep -q '"end":{"kind":"error","t_s":[^,]*,"node":"autopilot"' "$TMP/silent/summary.json"
 sleep 0.2
 check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(leftover_processes)" ]
 finish

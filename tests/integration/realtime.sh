@@ -25,7 +25,7 @@ check "x10: fraction on time within [0, 1] ($(field "$S" '.realtime.fraction_on_
 check "x10: overruns and worst overrun present, >= 0" \
   holds '.realtime.overruns >= 0 and .realtime.worst_overrun_s >= 0' "$S"
 check "x10: paced: wall time $(field "$S" '.wall_s') s >= 0.95 x 10/10 s" holds '.wall_s >= 0.95' "$S"
-check "x10: reached t_end = 10 s" holds '.final_state.t == 10 and .end.node == "integrator"' "$S"
+check "x10: reached t_end = 10 s" holds '.final_state.t_s == 10 and .end.node == "integrator"' "$S"
 check "x10: the autopilot answered (rudder commands in the log)" \
   holds '.messages.SHIPSIM_RUDDER_CMD >= 100 and (.autopilot | startswith("shipsim-autopilot"))' "$S"
 check "x10: asynchronous: the held command answers the previous state (k >= 1: >= 1 interval old)" \
@@ -50,7 +50,7 @@ check "x5000: launcher exit 0 (was $rc; $(tail -n 2 "$TMP/rt5000.err"))" [ "$rc"
 check "x5000: overruns > 0 ($(field "$S" '.realtime.overruns'))" holds '.realtime.overruns > 0' "$S"
 check "x5000: worst overrun > 0 ($(field "$S" '.realtime.worst_overrun_s') s)" holds '.realtime.worst_overrun_s > 0' "$S"
 check "x5000: fraction on time < 1 ($(field "$S" '.realtime.fraction_on_time'))" holds '.realtime.fraction_on_time < 1' "$S"
-check "x5000: the run completed at t_end = 5 s" holds '.final_state.t == 5' "$S"
+check "x5000: the run completed at t_end = 5 s" holds '.final_state.t_s == 5' "$S"
 "$BIN/shipsim-log" csv "$TMP/rt5000/run.lcmlog" --channel SHIPSIM_SOLVER_STATS > "$TMP/rt5000.csv"
 check "x5000: the per-interval late_s add up to the overrun count" bash -c "
   awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[\$i] = i; next }
@@ -106,7 +106,7 @@ check "killed: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "killed: the run stops within 3 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 3) }'
 check "killed: the error names the autopilot" grep -q "autopilot silent for .* (real-time mode)" "$TMP/killed.err"
 check "killed: the log's last event is the error from autopilot" \
-  holds '.end.kind == 2 and .end.node == "autopilot"' "$TMP/killed/summary.json"
+  holds '.end.kind == "error" and .end.node == "autopilot"' "$TMP/killed/summary.json"
 
 # Bad factors: one line, exit 2, nothing written.
 for bad in 0 -1 abc 1e9; do

@@ -146,6 +146,6 @@ TEST(LogReader, GapsRepeatsSignalsAndAutopilot) {
   write_csv(path, "SHIPSIM_RUDDER_CMD", csv);
   EXPECT_EQ(csv.str(),
             "seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot\n"
-            "0,0,0.10000000000000001,0,\"lua \"\"example\"\", pd\"\n");
+            "0,0,0.1,0,\"lua \"\"example\"\", pd\"\n");
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
