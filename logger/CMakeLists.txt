@@ -1,7 +1,8 @@
 # shipsim_logger: reading logs by fingerprint, summaries, CSV, and writing logs (shipsim-run).
 add_library(shipsim_logger log_reader.cpp compare.cpp)
 target_include_directories(shipsim_logger PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shipsim_logger PUBLIC shipsim_common shipsim_lcmtypes PRIVATE shipsim_warnings)
+target_link_libraries(shipsim_logger PUBLIC shipsim_common shipsim_lcmtypes
+  PRIVATE shipsim_autopilot shipsim_warnings)  # shipsim_autopilot: the zig-zag overshoot measure
 # The wire check (header-only) guards every decode of a logged message.
 target_include_directories(shipsim_logger PRIVATE ${PROJECT_SOURCE_DIR}/common/lcm)
 

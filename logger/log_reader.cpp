@@ -15,6 +15,7 @@
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/wave_field_t.hpp>
 
+#include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
 #include "wire_check.hpp"
@@ -69,6 +70,72 @@ struct SeqTracker {
 
 }  // namespace
 
+namespace {
+
+// The zig-zag trial of a log: a reversal is a state whose command has the other sign than the
+// previous nonzero command (the first execute, from amidships, is not one); the overshoots are
+// the autopilot library's (the same measure the manoeuvre tests use).
+Summary::ZigZag zigzag_summary(const Config& c,
+                               const std::map<std::int64_t, std::pair<double, double>>& heading,
+                               const std::map<std::int64_t, double>& commands, double lpp) {
+  Summary::ZigZag z;
+  z.rudder_deg = c.number("autopilot.zigzag_rudder_deg");
+  z.heading_deg = c.optional_number("autopilot.zigzag_heading_deg").value_or(z.rudder_deg);
+  const double speed = c.number("initial.speed_mps");
+  z.l_over_v_s = speed > 0 ? lpp / speed : 0.0;
+  const double base = deg2rad(c.number("initial.heading_deg"));
+  std::vector<double> t, psi, reversals;
+  double previous = 0;
+  for (const auto& [seq, tp] : heading) {
+    t.push_back(tp.first);
+    psi.push_back(tp.second);
+    const auto it = commands.find(seq);
+    if (it == commands.end()) continue;
+    if (previous == 0 && it->second != 0 && !z.first_execute_t_s) z.first_execute_t_s = tp.first;
+    if (it->second * previous < 0) reversals.push_back(tp.first);
+    if (it->second != 0) previous = it->second;
+  }
+  z.reversals = static_cast<int>(reversals.size());
+  if (t.empty()) return z;
+  const auto os = autopilot::zigzag_overshoots(t, psi, base, deg2rad(z.heading_deg), reversals);
+  // When each overshoot peaked: the largest deviation on its side between its reversal and the
+  // next (the same window zigzag_overshoots searches).
+  const auto peak_time = [&](std::size_t r) {
+    const double t1 = r + 1 < reversals.size() ? reversals[r + 1] : t.back();
+    double best = -1e300, at = reversals[r], side = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < reversals[r] || t[i] > t1) continue;
+      const double d = wrap_angle(psi[i] - base);
+      if (side == 0) side = d >= 0 ? 1.0 : -1.0;
+      if (side * d > best) {
+        best = side * d;
+        at = t[i];
+      }
+    }
+    return at;
+  };
+  if (!os.empty()) {
+    z.first_overshoot_deg = rad2deg(os[0]);
+    z.first_overshoot_t_s = peak_time(0);
+  }
+  if (os.size() > 1) {
+    z.second_overshoot_deg = rad2deg(os[1]);
+    z.second_overshoot_t_s = peak_time(1);
+  }
+  // IMO MSC.137(76), 5.4: 10/10 first overshoot <= 10 deg for L/V < 10 s, <= 20 deg for
+  // L/V >= 30 s, 5 + L/(2V) between; second <= 25, 40, 17.5 + 0.75 L/V; 20/20 first <= 25 deg.
+  const double lv = z.l_over_v_s;
+  if (z.rudder_deg == 10 && z.heading_deg == 10 && lv > 0) {
+    z.imo_first_limit_deg = lv < 10 ? 10.0 : lv >= 30 ? 20.0 : 5.0 + 0.5 * lv;
+    z.imo_second_limit_deg = lv < 10 ? 25.0 : lv >= 30 ? 40.0 : 17.5 + 0.75 * lv;
+  } else if (z.rudder_deg == 20 && z.heading_deg == 20) {
+    z.imo_first_limit_deg = 25.0;
+  }
+  return z;
+}
+
+}  // namespace
+
 std::string event_kind_name(int kind) {
   switch (kind) {
     case 0: return "end";
@@ -99,6 +166,9 @@ Summary summarize(const std::string& path) {
   SeqTracker seqs;
   std::vector<std::string> autopilots;
   std::map<std::int64_t, std::int64_t> command_age;  // per interval seq (a repeat counts once)
+  std::map<std::int64_t, std::pair<double, double>> heading;  // state seq -> (t, psi), zig-zag
+  std::map<std::int64_t, double> commands;                    // state seq -> rudder command
+  double lpp = 0;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -128,6 +198,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel, st.seq);
       s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
       if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
+      heading[st.seq] = {st.t_s, st.eta[5]};
     } else if (decode(e, ss)) {
       seqs.add(e.channel, ss.seq);
       if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
@@ -141,6 +212,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
     } else if (decode(e, rc)) {
       seqs.add(e.channel, rc.seq);
+      commands.emplace(rc.seq, rc.rudder_cmd_rad);
       if (std::find(autopilots.begin(), autopilots.end(), rc.autopilot) == autopilots.end()) {
         autopilots.push_back(rc.autopilot);
       }
@@ -148,6 +220,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel, wf.seq);
     } else if (decode(e, hp)) {
       seqs.add(e.channel, hp.seq);
+      lpp = hp.lpp_m;
     } else {
       ++s.bad_messages;
     }
@@ -162,6 +235,7 @@ Summary summarize(const std::string& path) {
     try {
       const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
       s.t_end_s = c.number("integrator.t_end");
+      if (c.str("autopilot.law") == "zigzag") s.zigzag = zigzag_summary(c, heading, commands, lpp);
     } catch (const ConfigError&) {
       s.t_end_s = 0;  // a log of another version: keep what we can
     }
@@ -274,6 +348,25 @@ void write_json(const Summary& s, std::ostream& out) {
   j.end_object();
   j.key("unknown_messages").value(s.unknown_messages);
   j.key("bad_messages").value(s.bad_messages);
+  j.key("zigzag");
+  if (s.zigzag) {
+    const auto& z = *s.zigzag;
+    j.begin_object();
+    j.key("rudder_deg").value(z.rudder_deg);
+    j.key("heading_deg").value(z.heading_deg);
+    j.key("l_over_v_s").value(z.l_over_v_s);
+    j.key("first_execute_t_s").value_or_null(z.first_execute_t_s);
+    j.key("reversals").value(z.reversals);
+    j.key("first_overshoot_deg").value_or_null(z.first_overshoot_deg);
+    j.key("first_overshoot_t_s").value_or_null(z.first_overshoot_t_s);
+    j.key("second_overshoot_deg").value_or_null(z.second_overshoot_deg);
+    j.key("second_overshoot_t_s").value_or_null(z.second_overshoot_t_s);
+    j.key("imo_first_limit_deg").value_or_null(z.imo_first_limit_deg);
+    j.key("imo_second_limit_deg").value_or_null(z.imo_second_limit_deg);
+    j.end_object();
+  } else {
+    j.null();
+  }
   j.key("realtime");
   if (s.realtime) {
     j.begin_object();
@@ -329,6 +422,21 @@ void write_text(const Summary& s, std::ostream& out) {
                   r.factor, static_cast<long long>(r.intervals), static_cast<long long>(r.overruns),
                   100.0 * r.fraction_on_time, r.worst_overrun_s, r.mean_command_age);
     out << buf;
+  }
+  if (s.zigzag) {
+    const auto& z = *s.zigzag;
+    const auto opt = [](const std::optional<double>& v, const char* fmt) {
+      if (!v) return std::string("none");
+      char b[64];
+      std::snprintf(b, sizeof b, fmt, *v);
+      return std::string(b);
+    };
+    out << "zig-zag     " << z.rudder_deg << "/" << z.heading_deg << ", L/V "
+        << opt(z.l_over_v_s, "%.1f") << " s: first overshoot " << opt(z.first_overshoot_deg, "%.2f")
+        << " deg at t = " << opt(z.first_overshoot_t_s, "%.1f") << " s (IMO limit "
+        << opt(z.imo_first_limit_deg, "%.1f") << "), second " << opt(z.second_overshoot_deg, "%.2f")
+        << " deg at t = " << opt(z.second_overshoot_t_s, "%.1f") << " s (IMO limit "
+        << opt(z.imo_second_limit_deg, "%.1f") << ")\n";
   }
   out << "force calls " << s.force_round_trips << "\n";
   if (s.last_stats) {

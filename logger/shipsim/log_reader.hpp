@@ -67,6 +67,18 @@ struct Summary {
                                        // command was (1 over LCM, 0 in process) [intervals]
   };
   std::optional<Realtime> realtime;
+  // A zig-zag run (autopilot.law = zigzag): the overshoots after the first two rudder reversals
+  // and what the IMO manoeuvring standards (MSC.137(76)) compare them with.
+  struct ZigZag {
+    double rudder_deg = 0, heading_deg = 0;  // the manoeuvre: 10/10, 20/20, ...
+    double l_over_v_s = 0;                   // Lpp / initial speed, the standards' time scale [s]
+    int reversals = 0;                       // rudder reversals in the log
+    std::optional<double> first_overshoot_deg, first_overshoot_t_s;
+    std::optional<double> second_overshoot_deg, second_overshoot_t_s;
+    std::optional<double> first_execute_t_s;  // the first rudder execute [s]
+    std::optional<double> imo_first_limit_deg, imo_second_limit_deg;  // 10/10 and 20/20 only
+  };
+  std::optional<ZigZag> zigzag;
 };
 
 // Throws ConfigError for a file that is not an LCM log (a non-empty file whose first bytes are

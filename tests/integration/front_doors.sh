@@ -139,6 +139,29 @@ for name in mean_convergence_rate last_switch_t_s last_switch_to; do
     bash -c "[ -n '$col' ] && [ -z \"\$(tail -n +2 '$TMP/ss.csv' | cut -d, -f$col | sort -u)\" ]"
 done
 
+# 6. Zig-zag overshoots in the summary: the IMO 10/10 of scenarios/zigzag.ini (L/V = 34.5 / 3 =
+# 11.5 s, so the limits are 5 + 11.5 / 2 = 10.75 deg and 17.5 + 0.75 * 11.5 = 26.125 deg), the
+# overshoots checked against the heading and rudder history of the CSV (awk: after each rudder
+# reversal, the largest deviation on its side before the next, minus 10 deg).
+"$RUN" "$S/zigzag.ini" --out "$TMP/zz" > /dev/null
+"$LOG" csv "$TMP/zz/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/zz-st.csv"
+"$LOG" csv "$TMP/zz/run.lcmlog" --channel SHIPSIM_RUDDER_CMD > "$TMP/zz-rc.csv"
+read -r os1 os2 < <(awk -F, '
+  FNR == 1 { delete c; for (i = 1; i <= NF; i++) c[$i] = i; next }
+  FILENAME ~ /rc.csv$/ { cmd[$1] = $c["rudder_cmd_rad"]; next }
+  { t = $c["t_s"]; d = $c["psi_rad"] * 57.29577951308232
+    if (($1 in cmd) && cmd[$1] * prev < 0) { r++; side = d >= 0 ? 1 : -1 }
+    if (($1 in cmd) && cmd[$1] != 0) prev = cmd[$1]
+    if (r > 0 && side * d - 10 > peak[r]) peak[r] = side * d - 10 }
+  END { printf "%.9f %.9f\n", peak[1], peak[2] }' "$TMP/zz-rc.csv" "$TMP/zz-st.csv")
+check "zig-zag: overshoots $os1, $os2 deg from the CSV equal the summary's, IMO limits for L/V 11.5 s" \
+  holds "(.zigzag.first_overshoot_deg - $os1 | fabs) < 1e-6 and (.zigzag.second_overshoot_deg - $os2 | fabs) < 1e-6
+         and .zigzag.first_overshoot_deg > 1 and .zigzag.l_over_v_s == 11.5 and .zigzag.imo_first_limit_deg == 10.75
+         and .zigzag.imo_second_limit_deg == 26.125 and .zigzag.first_execute_t_s == 5
+         and .zigzag.first_overshoot_t_s < .zigzag.second_overshoot_t_s" "$TMP/zz/summary.json"
+check "summary text: the zig-zag line" grep -q '^zig-zag     10/10, L/V 11.5 s: first overshoot' <("$LOG" summary "$TMP/zz/run.lcmlog")
+check "not a zig-zag: zigzag is null" holds '.zigzag == null' "$TMP/int-run/summary.json"
+
 # 8. lcm-spy without a display: one line saying so (where lcm-spy can run at all).
 jar=${SHIPSIM_TYPES_JAR:-$(dirname "$BIN")/lcmtypes/shipsim_types.jar}
 if command -v java > /dev/null && [ -f /usr/share/java/lcm.jar ] && [ -f "$jar" ]; then
