@@ -206,6 +206,39 @@ int cmd_compare(const std::string& a, const std::string& ref, const std::string&
   return 0;
 }
 
+// The sea state, speed and heading of a run, for plot titles: ": regular H 2 m T 9 s, waves at 90
+// deg relative, 3 m/s, heading 0 deg" (from the RUN_INFO configuration; empty if there is none).
+std::string sea_and_ship(const logs::Summary& s) {
+  if (!s.run_info) return "";
+  try {
+    const Config c = Config::from_ini_text(s.run_info->config_ini, "RUN_INFO");
+    std::ostringstream t;
+    t.precision(4);
+    const std::string type = c.str("wave.type");
+    t << ": ";
+    if (type == "regular" && c.number("wave.height_m") > 0) {
+      t << "regular H " << c.number("wave.height_m") << " m ";
+      if (c.optional_number("wave.length_m")) {
+        t << "lambda " << c.number("wave.length_m") << " m";
+      } else {
+        t << "T " << c.number("wave.period_s") << " s";
+      }
+      t << ", waves at " << c.number("wave.relative_heading_deg") << " deg relative";
+    } else if (type == "irregular") {
+      t << c.str("wave.spectrum") << " Hs " << c.number("wave.hs_m") << " m Tp "
+        << c.number("wave.tp_s") << " s, waves at " << c.number("wave.relative_heading_deg")
+        << " deg relative";
+    } else {
+      t << "calm water";
+    }
+    t << ", " << c.number("initial.speed_mps") << " m/s, heading " << c.number("initial.heading_deg")
+      << " deg";
+    return t.str();
+  } catch (const ConfigError&) {
+    return "";  // a log of another version: the title without it
+  }
+}
+
 int cmd_plot(const std::string& log, const std::string& out_dir) {
   namespace fs = std::filesystem;
   if (out_dir.empty()) throw ConfigError("plot: --out DIR is required");
@@ -227,12 +260,20 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
     fs::remove(dir / "solver_stats.csv");
   }
   const auto s = logs::summarize(log);
-  const std::string title = s.scenario + ", " + s.method + " (" + s.transport + ")";
+  const std::string title = s.scenario + ", " + s.method + " (" + s.transport + ")" + sea_and_ship(s);
+  // The capsize, marked where it happened: a line in the time plots, a cross on the track.
+  std::ostringstream capsize;
+  if (s.capsized) {
+    capsize << "set arrow 1 from " << *s.capsize_time_s << ", graph 0 to " << *s.capsize_time_s
+            << ", graph 1 nohead lc rgb 'red' dt 2\nset label 1 'capsize' at " << *s.capsize_time_s
+            << ", graph 0.05 right offset -0.5,0 tc rgb 'red'\n";
+  }
   std::ostringstream g;
   // Columns by their CSV header names (logs::write_csv), so new columns do not shift the plots.
   g << "set terminal pngcairo size 1000,700 noenhanced\nset datafile separator ','\n"
     << "set grid\nset xlabel 't [s]'\nr2d = 180.0 / pi\n"
     << "cd '" << dir.string() << "'\n";
+  g << capsize.str();
   g << "set output 'motions.png'\nset multiplot layout 2,1 title '" << title << "'\n"
     << "set ylabel 'angle [deg]'\n"
     << "plot 'states.csv' using 't_s':(column('phi_rad')*r2d) with lines title 'roll', "
@@ -245,6 +286,28 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
     << "plot 'states.csv' using 't_s':(column('rudder_rad')*r2d) with lines "
        "title 'rudder (steering gear)', "
        "'' using 't_s':(column('rudder_cmd_rad')*r2d) with steps title 'command held'\n";
+  // What the sea and the ship did: the wave elevation at G, the surge speed (surf-riding shows as
+  // a jump towards the wave celerity), and the track with the capsize marked.
+  g << "set output 'ship.png'\nset multiplot layout 2,1 title '" << title << "'\nunset title\n"
+    << "set ylabel 'wave elevation at G [m] (up)'\n"
+    // Calm water: a flat zero line needs a range of its own (gnuplot: "empty y range").
+    << "stats 'states.csv' using (column('wave_elevation_m')) nooutput\n"
+    << "if (STATS_max == STATS_min) set yrange [STATS_min - 1:STATS_max + 1]\n"
+    << "plot 'states.csv' using 't_s':'wave_elevation_m' with lines title 'incident wave at G'\n"
+    << "set autoscale y\n"
+    << "set ylabel 'surge speed u [m/s]'\n"
+    << "plot 'states.csv' using 't_s':'u_mps' with lines title 'surge speed'\n"
+    << "unset multiplot\n";
+  g << "unset arrow 1\nunset label 1\nset output 'track.png'\nset title '" << title << "'\n"
+    << "set xlabel 'east y [m]'\nset ylabel 'north x [m]'\nset size ratio -1\n"
+    << "plot 'states.csv' using 'y_m':'x_m' with lines title 'track of G'";
+  if (s.capsized && s.final_state) {
+    g << ", '-' using 1:2 with points pt 2 ps 3 lc rgb 'red' title 'capsize'\n"
+      << s.final_state->eta[1] << "," << s.final_state->eta[0] << "\ne\n";  // the datafile separator
+  } else {
+    g << "\n";
+  }
+  g << "set size noratio\nset xlabel 't [s]'\n" << capsize.str();
   if (have_stats) {
     g << "set output 'step_time.png'\nset ylabel 'wall time [ms]'\n"
       << "plot 'solver_stats.csv' using 't_s':(column('wall_step_s')*1000) with impulses "
@@ -264,7 +327,7 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
   }
   const std::string cmd = "gnuplot '" + (dir / "plots.gp").string() + "'";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + cmd);
-  std::cout << "shipsim-log: wrote " << (dir / "motions.png").string() << ", rudder.png"
+  std::cout << "shipsim-log: wrote " << (dir / "motions.png").string() << ", rudder.png, ship.png, track.png"
             << (have_stats ? ", step_time.png, stiffness.png" : "") << " in " << dir.string()
             << "\n";
   return 0;

@@ -162,6 +162,20 @@ check "zig-zag: overshoots $os1, $os2 deg from the CSV equal the summary's, IMO 
 check "summary text: the zig-zag line" grep -q '^zig-zag     10/10, L/V 11.5 s: first overshoot' <("$LOG" summary "$TMP/zz/run.lcmlog")
 check "not a zig-zag: zigzag is null" holds '.zigzag == null' "$TMP/int-run/summary.json"
 
+# 8. Plots: the sea state, speed and heading in the titles; the wave at G, the surge speed and the
+# track, with the capsize marked (capsize.ini capsizes at about 22 s).
+"$RUN" "$S/capsize.ini" --out "$TMP/cap" > /dev/null
+"$LOG" plot "$TMP/cap/run.lcmlog" --out "$TMP/cap/plots" > "$TMP/plot.out" 2> "$TMP/plot.err"
+check "plot: exit 0 and nothing on stderr ($(cat "$TMP/plot.err"))" bash -c "[ ! -s '$TMP/plot.err' ]"
+for f in ship track; do
+  check "plot: $f.png is a PNG" bash -c "[ \"\$(head -c 8 '$TMP/cap/plots/$f.png' | od -An -tx1 | tr -d ' ')\" = 89504e470d0a1a0a ]"
+done
+check "plot titles: sea state, speed, heading" \
+  grep -q "title 'capsize, rk4 (inproc): regular H 3.45 m lambda 34.5 m, waves at 10 deg relative, 6 m/s, heading 0 deg'" "$TMP/cap/plots/plots.gp"
+check "plots: wave elevation, surge speed, track" bash -c "grep -q \"'wave_elevation_m' with lines\" '$TMP/cap/plots/plots.gp' &&
+  grep -q \"'u_mps' with lines\" '$TMP/cap/plots/plots.gp' && grep -q \"'y_m':'x_m' with lines\" '$TMP/cap/plots/plots.gp'"
+check "plots: the capsize marked" bash -c "grep -q \"title 'capsize'\" '$TMP/cap/plots/plots.gp' && grep -q '^set arrow 1 from 21\.' '$TMP/cap/plots/plots.gp'"
+
 # 8. lcm-spy without a display: one line saying so (where lcm-spy can run at all).
 jar=${SHIPSIM_TYPES_JAR:-$(dirname "$BIN")/lcmtypes/shipsim_types.jar}
 if command -v java > /dev/null && [ -f /usr/share/java/lcm.jar ] && [ -f "$jar" ]; then
