@@ -71,6 +71,7 @@ std::string last_line(const fs::path& file) {
 struct Runner {
   fs::path bin_dir, launcher, out_dir, scenario;
   std::vector<std::string> sets;
+  mutable int runs = 0;  // every run made: references, repeats, refinements
 
   // One run; returns its log path, or throws with the run's last output line.
   std::string run(const std::string& label, const std::string& transport,
@@ -89,6 +90,7 @@ struct Runner {
     for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
     for (const auto& s : extra_sets) argv.insert(argv.end(), {"--set", s});
     const fs::path output = dir / "output.txt";
+    ++runs;
     const int rc = run_child(argv, output, env);
     const fs::path log = dir / "run.lcmlog";
     if (rc != 0 || !fs::exists(log))
@@ -283,8 +285,10 @@ int main(int argc, char** argv) {
     if (json) {
       study::write_json(st, std::cout);
     } else {
-      std::cout << prog << ": " << st.methods.size() << " runs; " << (runner.out_dir / "study.md").string()
-                << "\n";
+      std::cout << prog << ": " << st.methods.size() << " methods, " << runner.runs
+                << " runs (2 references, " << repeats << " timed repeats each"
+                << (refine ? ", the h/2 refinements" : "") << "); "
+                << (runner.out_dir / "study.md").string() << "\n";
     }
     const bool all_failed = std::all_of(st.methods.begin(), st.methods.end(),
                                         [](const auto& r) { return !r.error.empty(); });

@@ -44,6 +44,13 @@ std::vector<const MethodResult*> primary(const Study& s) {
   return out;
 }
 
+// Whether any run of the first transport (the one the figures draw) has a Newton convergence rate.
+bool has_convergence_rates(const Study& s) {
+  for (const auto* r : primary(s))
+    if (r->error.empty() && r->mean_convergence_rate >= 0) return true;
+  return false;
+}
+
 const MethodResult* find(const Study& s, const std::string& method, const std::string& transport) {
   for (const auto& m : s.methods)
     if (m.method == method && m.transport == transport && m.error.empty()) return &m;
@@ -331,7 +338,9 @@ void write_markdown(const Study& s, std::ostream& out, const std::string& figure
     out << "### Figures\n\n"
         << "![Time per step against simulated time, stiffness flags marked](" << p
         << "_time_per_step.png)\n\n"
-        << "![Convergence rate against time per step](" << p << "_convergence.png)\n\n"
+        << (has_convergence_rates(s)
+                ? "![Convergence rate against time per step](" + p + "_convergence.png)\n\n"
+                : std::string())
         << "![Roll and yaw velocity, explicit and implicit](" << p << "_motions.png)\n\n";
   }
 }
@@ -395,19 +404,23 @@ bool write_figures(const Study& s, const std::string& dir) {
        << names[i] << "', " << file(names[i], "intervals") << " u 1:(($4+$5)>0 ? $2 : 1/0) w p pt 7 ps 0.6 lc "
        << i + 1 << " notitle";
   gp << "\nunset logscale y\n";
-  gp << "set output '" << s.scenario << "_convergence.png'\n"
-     << "set title 'Newton convergence rate against time per step, " << s.scenario << "'\n"
-     << "set xlabel 'wall time per step [us]'\nset ylabel 'mean convergence rate r (eq. 38)'\n"
-     << "plot ";
-  bool first = true;
-  for (const auto* r : runs) {
-    if (!r->error.empty() || r->mean_convergence_rate < 0) continue;
-    gp << (first ? "" : ", \\\n     ") << file(r->method, "intervals")
-       << " u 2:($3 >= 0 ? $3 : 1/0) w p pt 7 ps 0.5 t '" << r->method << "'";
-    first = false;
+  // Only methods with a Newton iteration have a convergence rate: without one (explicit methods
+  // only) there is no figure, rather than an empty frame.
+  fs::remove(base + "_convergence.png");
+  if (has_convergence_rates(s)) {
+    gp << "set output '" << s.scenario << "_convergence.png'\n"
+       << "set title 'Newton convergence rate against time per step, " << s.scenario << "'\n"
+       << "set xlabel 'wall time per step [us]'\nset ylabel 'mean convergence rate r (eq. 38)'\n"
+       << "plot ";
+    bool first = true;
+    for (const auto* r : runs) {
+      if (!r->error.empty() || r->mean_convergence_rate < 0) continue;
+      gp << (first ? "" : ", \\\n     ") << file(r->method, "intervals")
+         << " u 2:($3 >= 0 ? $3 : 1/0) w p pt 7 ps 0.5 t '" << r->method << "'";
+      first = false;
+    }
+    gp << "\n";
   }
-  if (first) gp << "0 notitle";
-  gp << "\n";
   const bool have_pair = std::find(names.begin(), names.end(), "merson") != names.end() &&
                          std::find(names.begin(), names.end(), "radau-iia-3") != names.end();
   const std::string ex = have_pair ? "merson" : (names.empty() ? "" : names.front());

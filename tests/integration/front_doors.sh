@@ -176,6 +176,16 @@ check "plots: wave elevation, surge speed, track" bash -c "grep -q \"'wave_eleva
   grep -q \"'u_mps' with lines\" '$TMP/cap/plots/plots.gp' && grep -q \"'y_m':'x_m' with lines\" '$TMP/cap/plots/plots.gp'"
 check "plots: the capsize marked" bash -c "grep -q \"title 'capsize'\" '$TMP/cap/plots/plots.gp' && grep -q '^set arrow 1 from 21\.' '$TMP/cap/plots/plots.gp'"
 
+# 8. shipsim-study counts the runs it makes (2 references + 2 methods x 2 repeats = 6), and with
+# explicit methods only draws no empty convergence figure (and gnuplot has nothing to complain of).
+"$BIN/shipsim-study" "$S/capsize.ini" --set integrator.t_end=5 --methods rk4,merson --repeats 2 \
+  --out "$TMP/study-x" > "$TMP/study-x.out" 2> "$TMP/study-x.err"
+check "study: says 2 methods, 6 runs ($(cat "$TMP/study-x.out"))" grep -q ': 2 methods, 6 runs (2 references, 2 timed repeats each)' "$TMP/study-x.out"
+check "study explicit only: no convergence figure, none referenced" \
+  bash -c "[ ! -e '$TMP/study-x/figures/capsize_convergence.png' ] && ! grep -q convergence.png '$TMP/study-x/study.md' && [ -e '$TMP/study-x/figures/capsize_motions.png' ]"
+check "study: gnuplot quiet ($(grep -v '^shipsim-study: ' "$TMP/study-x.err" | head -c 200))" \
+  bash -c "! grep -qv '^shipsim-study: ' '$TMP/study-x.err'"
+
 # 8. lcm-spy without a display: one line saying so (where lcm-spy can run at all).
 jar=${SHIPSIM_TYPES_JAR:-$(dirname "$BIN")/lcmtypes/shipsim_types.jar}
 if command -v java > /dev/null && [ -f /usr/share/java/lcm.jar ] && [ -f "$jar" ]; then
