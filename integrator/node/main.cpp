@@ -176,7 +176,8 @@ class LcmRudderClient final : public RudderSource {
     waiting_for_ = s.seq;
     answered_ = false;
     const auto t0 = Clock::now();
-    const auto msg = to_message(s);
+    // Re-sent exactly as first published (the recorder adds the wave elevation at G).
+    const auto msg = recorder_ ? recorder_->state_message(s) : to_message(s);
     while (!node_.wait_until([this] { return answered_; }, timing_.retry_s)) {
       if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
       if (seconds_since(t0) >= timing_.timeout_s) {
@@ -235,12 +236,15 @@ class LcmRudderClient final : public RudderSource {
     }
     if (!stop_requested()) std::this_thread::sleep_until(t);
   }
+  // The recorder whose STATE messages a re-sent state repeats.
+  void set_recorder(const MessageRecorder* r) { recorder_ = r; }
 
  private:
   LcmNode& node_;
   Timing timing_;
   LcmForceClient& forces_;
   const bool realtime_;
+  const MessageRecorder* recorder_ = nullptr;
   std::int64_t waiting_for_ = -1;
   double cmd_ = 0;
   bool answered_ = false;
@@ -309,6 +313,7 @@ int main(int argc, char** argv) {
         "lcm", cl.config.integer("run.seed"));
     recorder.set_method(settings.method);
     recorder.set_wave_field(sea);
+    rudder.set_recorder(&recorder);
     const RunResult r = run_simulation(settings, cl.config, props, forces, rudder, recorder);
     node.report_rejected(std::cerr, prog);
     if (r.interrupted) {

@@ -56,12 +56,14 @@ class MessageRecorder final : public Recorder {
     m.config_ini = c.to_ini();
     emit(channel::kRunInfo, m);
   }
-  void state(const StateSample& s) override {
+  void state(const StateSample& s) override { emit(channel::kState, state_message(s)); }
+  // The STATE message of a sample, as state() publishes it (a re-sent state must be the same).
+  ship_state_t state_message(const StateSample& s) const {
     ship_state_t m = to_message(s);
     // The incident-wave elevation at G's horizontal position (up positive), from the same sea
     // the hull forces see (the decoded SHIPSIM_WAVE_FIELD in both transports).
     if (sea_) m.wave_elevation_m = sea_->elevation(m.eta[0], m.eta[1], m.t_s);
-    emit(channel::kState, m);
+    return m;
   }
   void stats(const IntervalStats& s) override {
     const ode::Statistics& st = *s.stats;
