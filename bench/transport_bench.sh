@@ -67,7 +67,7 @@ for m in "${methods[@]}"; do
     for k in launch onebus run; do
       s="$tmp/$m.$k$i/summary.json"
       w=$(num wall_s "$s"); c=$(num force_round_trips "$s")
-      t=$(grep -o '"final_state":{"t":[0-9.e+-]*' "$s" | cut -d: -f3)
+      t=$(grep -o '"final_state":{"t_s":[0-9.e+-]*' "$s" | cut -d: -f3)
       case $k in launch) col=net ;; onebus) col=one ;; *) col=run ;; esac
       awk -v w="$w" -v c="$c" 'BEGIN { print 1e6 * w / c }' >> "$tmp/$m.${col}_us"
       awk -v w="$w" -v t="$t" 'BEGIN { print t / w }' >> "$tmp/$m.${col}_rt"

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <charconv>
+#include <fstream>
 #include <stdexcept>
 
 #include <lcm/lcm-cpp.hpp>
@@ -108,7 +110,98 @@ struct SeqTracker {
 
 }  // namespace
 
+namespace {
+
+// The zig-zag trial of a log: a reversal is a state whose command has the other sign than the
+// previous nonzero command (the first execute, from amidships, is not one); the overshoots are
+// the autopilot library's (the same measure the manoeuvre tests use).
+Summary::ZigZag zigzag_summary(const Config& c,
+                               const std::map<std::int64_t, std::pair<double, double>>& heading,
+                               const std::map<std::int64_t, double>& commands, double lpp) {
+  Summary::ZigZag z;
+  z.rudder_deg = c.number("autopilot.zigzag_rudder_deg");
+  z.heading_deg = c.optional_number("autopilot.zigzag_heading_deg").value_or(z.rudder_deg);
+  const double speed = c.number("initial.speed_mps");
+  z.l_over_v_s = speed > 0 ? lpp / speed : 0.0;
+  const double base = deg2rad(c.number("initial.heading_deg"));
+  std::vector<double> t, psi, reversals;
+  double previous = 0;
+  for (const auto& [seq, tp] : heading) {
+    t.push_back(tp.first);
+    psi.push_back(tp.second);
+    const auto it = commands.find(seq);
+    if (it == commands.end()) continue;
+    if (previous == 0 && it->second != 0 && !z.first_execute_t_s) z.first_execute_t_s = tp.first;
+    if (it->second * previous < 0) reversals.push_back(tp.first);
+    if (it->second != 0) previous = it->second;
+  }
+  z.reversals = static_cast<int>(reversals.size());
+  if (t.empty()) return z;
+  const auto os = autopilot::zigzag_overshoots(t, psi, base, deg2rad(z.heading_deg), reversals);
+  // When each overshoot peaked: the largest deviation on its side between its reversal and the
+  // next (the same window zigzag_overshoots searches).
+  const auto peak_time = [&](std::size_t r) {
+    const double t1 = r + 1 < reversals.size() ? reversals[r + 1] : t.back();
+    double best = -1e300, at = reversals[r], side = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < reversals[r] || t[i] > t1) continue;
+      const double d = wrap_angle(psi[i] - base);
+      if (side == 0) side = d >= 0 ? 1.0 : -1.0;
+      if (side * d > best) {
+        best = side * d;
+        at = t[i];
+      }
+    }
+    return at;
+  };
+  if (!os.empty()) {
+    z.first_overshoot_deg = rad2deg(os[0]);
+    z.first_overshoot_t_s = peak_time(0);
+  }
+  if (os.size() > 1) {
+    z.second_overshoot_deg = rad2deg(os[1]);
+    z.second_overshoot_t_s = peak_time(1);
+  }
+  // IMO MSC.137(76), 5.4: 10/10 first overshoot <= 10 deg for L/V < 10 s, <= 20 deg for
+  // L/V >= 30 s, 5 + L/(2V) between; second <= 25, 40, 17.5 + 0.75 L/V; 20/20 first <= 25 deg.
+  const double lv = z.l_over_v_s;
+  if (z.rudder_deg == 10 && z.heading_deg == 10 && lv > 0) {
+    z.imo_first_limit_deg = lv < 10 ? 10.0 : lv >= 30 ? 20.0 : 5.0 + 0.5 * lv;
+    z.imo_second_limit_deg = lv < 10 ? 25.0 : lv >= 30 ? 40.0 : 17.5 + 0.75 * lv;
+  } else if (z.rudder_deg == 20 && z.heading_deg == 20) {
+    z.imo_first_limit_deg = 25.0;
+  }
+  return z;
+}
+
+}  // namespace
+
+std::string event_kind_name(int kind) {
+  switch (kind) {
+    case 0: return "end";
+    case 1: return "capsize";
+    case 2: return "error";
+    case 3: return "stiffness";
+    case 4: return "info";
+    case 5: return "interrupted";  // RunEvent::kInterrupted
+    default: return "unknown";
+  }
+}
+
+void require_lcm_log(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open the log");
+  unsigned char b[4] = {0, 0, 0, 0};
+  f.read(reinterpret_cast<char*>(b), 4);
+  if (f.gcount() == 0) return;  // an empty log: a run that recorded nothing
+  // Every event of an LCM log starts with the sync word 0xEDA1DA01 (big-endian).
+  if (f.gcount() < 4 || b[0] != 0xED || b[1] != 0xA1 || b[2] != 0xDA || b[3] != 0x01) {
+    throw ConfigError(path + ": not an LCM log (it does not start with an LCM event's sync word)");
+  }
+}
+
 Summary summarize(const std::string& path) {
+  require_lcm_log(path);
   Summary s;
   SeqTracker seqs;
   std::vector<std::string> autopilots;
@@ -116,12 +209,17 @@ Summary summarize(const std::string& path) {
   std::map<std::int64_t, ship_state_t> track;        // states by seq (repeats count once)
   std::optional<wave_field_t> wave;
   std::optional<hull_properties_t> hull;
+  std::map<std::int64_t, std::pair<double, double>> heading;  // state seq -> (t, psi), zig-zag
+  std::map<std::int64_t, double> commands;                    // state seq -> rudder command
+  double lpp = 0;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
       solver_stats_t::getHash(), event_t::getHash(),          run_info_t::getHash(),
       hull_geometry_t::getHash()};
   for_each_event(path, [&](const RawEvent& e) {
+    // lcm-logger records LCM's own self-test on start-up: not part of the run.
+    if (e.channel == "LCM_SELF_TEST") return;
     ++s.messages[e.channel];
     const std::int64_t fp = fingerprint(e.data, e.size);
     if (!known.count(fp)) {
@@ -146,6 +244,7 @@ Summary summarize(const std::string& path) {
       s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
       if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
       track[st.seq] = st;
+      heading[st.seq] = {st.t_s, st.eta[5]};
     } else if (decode(e, ss)) {
       seqs.add(e.channel, ss.seq);
       if (!s.last_stats || ss.seq >= s.last_stats->seq) s.last_stats = ss;
@@ -159,6 +258,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
     } else if (decode(e, rc)) {
       seqs.add(e.channel, rc.seq);
+      commands.emplace(rc.seq, rc.rudder_cmd_rad);
       if (std::find(autopilots.begin(), autopilots.end(), rc.autopilot) == autopilots.end()) {
         autopilots.push_back(rc.autopilot);
       }
@@ -168,6 +268,7 @@ Summary summarize(const std::string& path) {
     } else if (decode(e, hp)) {
       seqs.add(e.channel, hp.seq);
       if (!hull) hull = hp;
+      lpp = hp.lpp_m;
     } else if (decode(e, hg)) {
       seqs.add(e.channel, hg.seq);
     } else {
@@ -200,31 +301,6 @@ Summary summarize(const std::string& path) {
     }
     s.manoeuvres = analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir,
                            hull ? hull->rudder_max_angle_rad : 0.0);
-    // Zig-zag: a reversal at state i is a change of sign of the command held from it, as in the
-    // autopilot's own test (tests/unit/autopilot_test.cpp).
-    if (s.run_info && !tr.t.empty()) {
-      try {
-        const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
-        if (c.str("autopilot.law") == "zigzag") {
-          const double angle = c.number("autopilot.zigzag_rudder_deg");
-          const double heading = c.optional_number("autopilot.zigzag_heading_deg").value_or(angle);
-          const double start = c.number("autopilot.zigzag_start_s");
-          std::vector<double> cmd, reversals;
-          for (const auto& [seq, st] : track) cmd.push_back(st.rudder_cmd_rad);
-          for (std::size_t i = 1; i + 1 < cmd.size(); ++i) {
-            if (tr.t[i] >= start && cmd[i + 1] * cmd[i] < 0) reversals.push_back(tr.t[i]);
-          }
-          for (double o : autopilot::zigzag_overshoots(tr.t, tr.psi, tr.psi.front(),
-                                                       heading * kPi / 180, reversals)) {
-            s.zigzag_overshoots_deg.push_back(o * 180 / kPi);
-          }
-          s.zigzag_angle_deg = angle;
-          const double v = c.number("initial.speed_mps");
-          if (hull && v > 0) s.length_over_speed_s = hull->lpp_m / v;
-        }
-      } catch (const ConfigError&) {
-      }
-    }
   }
   for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);
@@ -235,10 +311,12 @@ Summary summarize(const std::string& path) {
     try {
       const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
       s.t_end_s = c.number("integrator.t_end");
+      if (c.str("autopilot.law") == "zigzag") s.zigzag = zigzag_summary(c, heading, commands, lpp);
     } catch (const ConfigError&) {
       s.t_end_s = 0;  // a log of another version: keep what we can
     }
   }
+  s.interrupted = s.final_event && s.final_event->kind == 5;  // RunEvent::kInterrupted
   if (s.final_event && s.final_event->kind == event_t::CAPSIZE) {
     s.capsized = true;
     s.capsize_time_s = s.final_event->t_s;
@@ -275,11 +353,25 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("t_end_s").value(s.t_end_s);
   j.key("final_state");
   if (s.final_state) {
+    // Lengths in m, velocities in m/s, angles in deg, angular rates in deg/s: one unit per
+    // quantity family across the summary (docs/USER_GUIDE.md, "The summary").
+    const auto& f = *s.final_state;
     j.begin_object();
-    j.key("t").value(s.final_state->t_s);
-    j.key("eta").array(s.final_state->eta, 6);
-    j.key("nu").array(s.final_state->nu, 6);
-    j.key("rudder_rad").value(s.final_state->rudder_rad);
+    j.key("t_s").value(f.t_s);
+    j.key("x_m").value(f.eta[0]);
+    j.key("y_m").value(f.eta[1]);
+    j.key("z_m").value(f.eta[2]);
+    j.key("roll_deg").value(rad2deg(f.eta[3]));
+    j.key("pitch_deg").value(rad2deg(f.eta[4]));
+    j.key("yaw_deg").value(rad2deg(f.eta[5]));
+    j.key("u_mps").value(f.nu[0]);
+    j.key("v_mps").value(f.nu[1]);
+    j.key("w_mps").value(f.nu[2]);
+    j.key("roll_rate_degps").value(rad2deg(f.nu[3]));
+    j.key("pitch_rate_degps").value(rad2deg(f.nu[4]));
+    j.key("yaw_rate_degps").value(rad2deg(f.nu[5]));
+    j.key("rudder_deg").value(rad2deg(f.rudder_rad));
+    j.key("wave_elevation_m").value(f.wave_elevation_m);
     j.end_object();
   } else {
     j.null();
@@ -287,6 +379,7 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("states").value(s.states);
   j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
   j.key("capsized").value(s.capsized);
+  j.key("interrupted").value(s.interrupted);
   j.key("capsize_time_s");
   if (s.capsize_time_s) j.value(*s.capsize_time_s); else j.null();
   {
@@ -315,18 +408,12 @@ void write_json(const Summary& s, std::ostream& out) {
     j.key("imo_tactical_diameter_ok");
     if (m.tactical_diameter_m && m.lpp_m > 0) j.value(*m.tactical_diameter_m <= 5 * m.lpp_m); else j.null();
     j.end_object();
-    j.key("zigzag").begin_object();
-    j.key("angle_deg").value(s.zigzag_angle_deg);
-    j.key("length_over_speed_s").value(s.length_over_speed_s);
-    j.key("overshoots_deg").begin_array();
-    for (double o : s.zigzag_overshoots_deg) j.value(o);
-    j.end_array();
-    j.end_object();
   }
   j.key("end");
   if (s.final_event) {
     j.begin_object();
-    j.key("kind").value(static_cast<int>(s.final_event->kind));
+    j.key("kind").value(event_kind_name(s.final_event->kind));
+    j.key("t_s").value(s.final_event->t_s);
     j.key("node").value(s.final_event->node);
     j.key("message").value(s.final_event->message);
     j.end_object();
@@ -365,6 +452,25 @@ void write_json(const Summary& s, std::ostream& out) {
   j.end_object();
   j.key("unknown_messages").value(s.unknown_messages);
   j.key("bad_messages").value(s.bad_messages);
+  j.key("zigzag");
+  if (s.zigzag) {
+    const auto& z = *s.zigzag;
+    j.begin_object();
+    j.key("rudder_deg").value(z.rudder_deg);
+    j.key("heading_deg").value(z.heading_deg);
+    j.key("l_over_v_s").value(z.l_over_v_s);
+    j.key("first_execute_t_s").value_or_null(z.first_execute_t_s);
+    j.key("reversals").value(z.reversals);
+    j.key("first_overshoot_deg").value_or_null(z.first_overshoot_deg);
+    j.key("first_overshoot_t_s").value_or_null(z.first_overshoot_t_s);
+    j.key("second_overshoot_deg").value_or_null(z.second_overshoot_deg);
+    j.key("second_overshoot_t_s").value_or_null(z.second_overshoot_t_s);
+    j.key("imo_first_limit_deg").value_or_null(z.imo_first_limit_deg);
+    j.key("imo_second_limit_deg").value_or_null(z.imo_second_limit_deg);
+    j.end_object();
+  } else {
+    j.null();
+  }
   j.key("realtime");
   if (s.realtime) {
     j.begin_object();
@@ -439,37 +545,10 @@ void write_text(const Summary& s, std::ostream& out) {
       out << "\n";
     }
   }
-  if (!s.zigzag_overshoots_deg.empty()) {
-    // IMO MSC.137(76) 5.4 (recalled, not in the reference notes): 10/10 first overshoot
-    // <= 10 deg (L/V < 10 s), 5 + L/(2V) (10-30 s), 20 (>= 30 s); second 25, 17.5 + 0.75 L/V,
-    // 40; 20/20 first <= 25 deg.
-    const double lv = s.length_over_speed_s;
-    out << "zig-zag     " << s.zigzag_angle_deg << "/" << s.zigzag_angle_deg << " overshoots";
-    for (double o : s.zigzag_overshoots_deg) {
-      std::snprintf(buf, sizeof buf, " %.2f", o);
-      out << buf;
-    }
-    out << " deg";
-    const auto limit = [&](double lo, double mid0, double slope, double hi) {
-      return lv < 10 ? lo : lv >= 30 ? hi : mid0 + slope * lv;
-    };
-    if (std::abs(s.zigzag_angle_deg - 10) < 1e-9 && lv > 0) {
-      const double l1 = limit(10, 5, 0.5, 20), l2 = limit(25, 17.5, 0.75, 40);
-      std::snprintf(buf, sizeof buf, " (L/V %.1f s; IMO first <= %.1f: %s", lv, l1,
-                    s.zigzag_overshoots_deg[0] <= l1 ? "pass" : "fail");
-      out << buf;
-      if (s.zigzag_overshoots_deg.size() > 1) {
-        std::snprintf(buf, sizeof buf, ", second <= %.1f: %s", l2,
-                      s.zigzag_overshoots_deg[1] <= l2 ? "pass" : "fail");
-        out << buf;
-      }
-      out << ")";
-    } else if (std::abs(s.zigzag_angle_deg - 20) < 1e-9) {
-      out << " (IMO first <= 25: " << (s.zigzag_overshoots_deg[0] <= 25 ? "pass" : "fail") << ")";
-    }
-    out << "\n";
+  if (s.final_event) {
+    out << "end         " << event_kind_name(s.final_event->kind) << ", " << s.final_event->node
+        << ": " << s.final_event->message << "\n";
   }
-  if (s.final_event) out << "end         " << s.final_event->node << ": " << s.final_event->message << "\n";
   if (s.realtime) {
     const auto& r = *s.realtime;
     std::snprintf(buf, sizeof buf,
@@ -478,6 +557,21 @@ void write_text(const Summary& s, std::ostream& out) {
                   r.factor, static_cast<long long>(r.intervals), static_cast<long long>(r.overruns),
                   100.0 * r.fraction_on_time, r.worst_overrun_s, r.mean_command_age);
     out << buf;
+  }
+  if (s.zigzag) {
+    const auto& z = *s.zigzag;
+    const auto opt = [](const std::optional<double>& v, const char* fmt) {
+      if (!v) return std::string("none");
+      char b[64];
+      std::snprintf(b, sizeof b, fmt, *v);
+      return std::string(b);
+    };
+    out << "zig-zag     " << z.rudder_deg << "/" << z.heading_deg << ", L/V "
+        << opt(z.l_over_v_s, "%.1f") << " s: first overshoot " << opt(z.first_overshoot_deg, "%.2f")
+        << " deg at t = " << opt(z.first_overshoot_t_s, "%.1f") << " s (IMO limit "
+        << opt(z.imo_first_limit_deg, "%.1f") << "), second " << opt(z.second_overshoot_deg, "%.2f")
+        << " deg at t = " << opt(z.second_overshoot_t_s, "%.1f") << " s (IMO limit "
+        << opt(z.imo_second_limit_deg, "%.1f") << ")\n";
   }
   out << "force calls " << s.force_round_trips << "\n";
   if (s.last_stats) {
@@ -521,14 +615,24 @@ void csv_text(std::ostream& out, const std::string& v) {
 }  // namespace
 
 void write_csv(const std::string& path, const std::string& channel, std::ostream& out) {
+  // The shortest text that reads back to the same double (0.1, not 0.10000000000000001).
   auto num = [&](double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out << buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.write(buf, r.ptr - buf);
   };
   auto sep_num = [&](double v) {
     out << ',';
     num(v);
+  };
+  // A field whose message value -1 means "none" (solver_stats_t): an empty CSV field.
+  auto sep_opt = [&](double v) {
+    out << ',';
+    if (v >= 0) num(v);
+  };
+  auto sep_opt_int = [&](int v) {
+    out << ',';
+    if (v >= 0) out << v;
   };
   bool header = false;
   // One table, one type: the first tabulable message's. Anything else published on the channel
@@ -550,13 +654,14 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
     event_t ev;
     if (decode(e, st)) {
       begin_table("seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
-                  "r_radps,rudder_rad,rudder_cmd_rad");
+                  "r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m");
       out << st.seq << ',';
       num(st.t_s);
       for (double v : st.eta) sep_num(v);
       for (double v : st.nu) sep_num(v);
       sep_num(st.rudder_rad);
       sep_num(st.rudder_cmd_rad);
+      sep_num(st.wave_elevation_m);
       out << '\n';
     } else if (decode(e, ss)) {
       begin_table("seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"
@@ -566,23 +671,25 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
                   "implicit_steps,last_switch_t_s,last_switch_to,last_switch_test,rudder_seq,"
                   "realtime_factor,late_s,overruns,worst_overrun_s,wall_step_s,wall_total_s");
       out << ss.seq << ',';
-      num(static_cast<double>(ss.utime) * 1e-6);
+      num(static_cast<double>(ss.utime) / 1e6);  // exact on the grid: 100000 us -> 0.1
       out << ',' << ss.method;
       sep_num(ss.h_s);
       out << ',' << ss.steps << ',' << ss.rejected_steps << ',' << ss.f_evals << ','
           << ss.force_calls << ',' << ss.jacobian_evals << ',' << ss.lu_decompositions << ','
           << ss.newton_iterations;
-      sep_num(ss.mean_convergence_rate);
-      sep_num(ss.error_norm);
-      sep_num(ss.h_lambda);
+      sep_opt(ss.mean_convergence_rate);
+      sep_opt(ss.error_norm);
+      sep_opt(ss.h_lambda);
       out << ',' << int(ss.stiff_eigen) << ',' << int(ss.stiff_beta) << ',' << ss.stiff_eigen_steps
           << ',' << ss.stiff_beta_steps;
-      sep_num(ss.stiff_eigen_first_t_s);
-      sep_num(ss.stiff_beta_first_t_s);
+      sep_opt(ss.stiff_eigen_first_t_s);
+      sep_opt(ss.stiff_beta_first_t_s);
       sep_num(ss.max_h_lambda);
-      out << ',' << int(ss.method_active) << ',' << ss.switches << ',' << ss.implicit_steps;
-      sep_num(ss.last_switch_t_s);
-      out << ',' << int(ss.last_switch_to) << ',';
+      sep_opt_int(int(ss.method_active));
+      out << ',' << ss.switches << ',' << ss.implicit_steps;
+      sep_opt(ss.last_switch_t_s);
+      sep_opt_int(int(ss.last_switch_to));
+      out << ',';
       csv_text(out, ss.last_switch_test);
       out << ',' << ss.rudder_seq;
       sep_num(ss.realtime_factor);
@@ -595,7 +702,7 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
     } else if (decode(e, rc)) {
       begin_table("seq,t_s,rudder_cmd_rad,heading_ref_rad,autopilot");
       out << rc.seq << ',';
-      num(static_cast<double>(rc.utime) * 1e-6);
+      num(static_cast<double>(rc.utime) / 1e6);
       sep_num(rc.rudder_cmd_rad);
       sep_num(rc.heading_ref_rad);
       out << ',';

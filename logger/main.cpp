@@ -28,10 +28,12 @@ using namespace shipsim;
 namespace {
 
 const char* kUsage =
-    "Usage: shipsim-log COMMAND LOG [options]\n"
-    "  LOG: a log, or a launched run's directory; run.lcmlog and force.lcmlog (the two buses) of\n"
-    "  one run are read together, merged in time, whichever of them is named\n"
-    "  summary LOG [--json]                 what the run did\n"
+    "Usage: shipsim-log COMMAND [LOG...] [options]\n"
+    "Reads the logs of shipsim-run and shipsim-launch (any channel names: messages are told by\n"
+    "their type fingerprint). LOG: a log, or a launched run's directory; run.lcmlog and\n"
+    "force.lcmlog (the two buses) of one run are read together, merged in time, whichever of them\n"
+    "is named. Commands:\n"
+    "  summary LOG [--json]                 what the run did (the same as DIR/summary.json)\n"
     "  csv LOG --channel NAME               SHIPSIM_STATE, SHIPSIM_SOLVER_STATS, SHIPSIM_RUDDER_CMD or\n"
     "                                       SHIPSIM_EVENT as CSV (a header of names with units)\n"
     "  info LOG                             the resolved configuration as a scenario file\n"
@@ -41,7 +43,12 @@ const char* kUsage =
     "  plot LOG --out DIR                   PNG figures drawn by gnuplot\n"
     "  follow [--lcm-url URL] [--every N] [--silence S]\n"
     "                                       a live table of a running network, every N-th state\n"
-    "                                       (default 10); ends with the run, or after S s of silence";
+    "                                       (default 10); ends with the run, or after S s of silence\n"
+    "Examples:\n"
+    "  shipsim-log summary out/capsize/run.lcmlog\n"
+    "  shipsim-log compare out/a/run.lcmlog out/ref/run.lcmlog --signals roll,wave_elevation\n"
+    "Exit status: 0, 2 bad input (also a file that is not an LCM log), 3 gaps found, 1 other "
+    "failures.";
 
 void require_log(const std::string& path) {
   if (path.empty()) throw ConfigError("expected a log file (see --help)");
@@ -53,6 +60,7 @@ void require_log(const std::string& path) {
     return;
   }
   if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(path + ": no such log file");
+  logs::require_lcm_log(path);
 }
 
 int cmd_info(const std::string& log) {
@@ -66,7 +74,7 @@ int cmd_info(const std::string& log) {
             << ri->method << ", transport " << ri->transport << ", shipsim " << ri->version
             << ", seed " << ri->seed << "\n";
   if (!s.autopilot.empty()) std::cout << "# answered by: " << s.autopilot << "\n";
-  std::cout << "# Rerun: shipsim-launch --scenario THIS_FILE (or shipsim-run --config THIS_FILE)\n"
+  std::cout << "# Rerun: shipsim-launch --scenario THIS_FILE (or shipsim-run --scenario THIS_FILE)\n"
             << c.to_ini();
   return 0;
 }
@@ -206,6 +214,39 @@ int cmd_compare(const std::string& a, const std::string& ref, const std::string&
   return 0;
 }
 
+// The sea state, speed and heading of a run, for plot titles: ": regular H 2 m T 9 s, waves at 90
+// deg relative, 3 m/s, heading 0 deg" (from the RUN_INFO configuration; empty if there is none).
+std::string sea_and_ship(const logs::Summary& s) {
+  if (!s.run_info) return "";
+  try {
+    const Config c = Config::from_ini_text(s.run_info->config_ini, "RUN_INFO");
+    std::ostringstream t;
+    t.precision(4);
+    const std::string type = c.str("wave.type");
+    t << ": ";
+    if (type == "regular" && c.number("wave.height_m") > 0) {
+      t << "regular H " << c.number("wave.height_m") << " m ";
+      if (c.optional_number("wave.length_m")) {
+        t << "lambda " << c.number("wave.length_m") << " m";
+      } else {
+        t << "T " << c.number("wave.period_s") << " s";
+      }
+      t << ", waves at " << c.number("wave.relative_heading_deg") << " deg relative";
+    } else if (type == "irregular") {
+      t << c.str("wave.spectrum") << " Hs " << c.number("wave.hs_m") << " m Tp "
+        << c.number("wave.tp_s") << " s, waves at " << c.number("wave.relative_heading_deg")
+        << " deg relative";
+    } else {
+      t << "calm water";
+    }
+    t << ", " << c.number("initial.speed_mps") << " m/s, heading " << c.number("initial.heading_deg")
+      << " deg";
+    return t.str();
+  } catch (const ConfigError&) {
+    return "";  // a log of another version: the title without it
+  }
+}
+
 int cmd_plot(const std::string& log, const std::string& out_dir) {
   namespace fs = std::filesystem;
   if (out_dir.empty()) throw ConfigError("plot: --out DIR is required");
@@ -227,12 +268,20 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
     fs::remove(dir / "solver_stats.csv");
   }
   const auto s = logs::summarize(log);
-  const std::string title = s.scenario + ", " + s.method + " (" + s.transport + ")";
+  const std::string title = s.scenario + ", " + s.method + " (" + s.transport + ")" + sea_and_ship(s);
+  // The capsize, marked where it happened: a line in the time plots, a cross on the track.
+  std::ostringstream capsize;
+  if (s.capsized) {
+    capsize << "set arrow 1 from " << *s.capsize_time_s << ", graph 0 to " << *s.capsize_time_s
+            << ", graph 1 nohead lc rgb 'red' dt 2\nset label 1 'capsize' at " << *s.capsize_time_s
+            << ", graph 0.05 right offset -0.5,0 tc rgb 'red'\n";
+  }
   std::ostringstream g;
   // Columns by their CSV header names (logs::write_csv), so new columns do not shift the plots.
   g << "set terminal pngcairo size 1000,700 noenhanced\nset datafile separator ','\n"
     << "set grid\nset xlabel 't [s]'\nr2d = 180.0 / pi\n"
     << "cd '" << dir.string() << "'\n";
+  g << capsize.str();
   g << "set output 'motions.png'\nset multiplot layout 2,1 title '" << title << "'\n"
     << "set ylabel 'angle [deg]'\n"
     << "plot 'states.csv' using 't_s':(column('phi_rad')*r2d) with lines title 'roll', "
@@ -245,6 +294,28 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
     << "plot 'states.csv' using 't_s':(column('rudder_rad')*r2d) with lines "
        "title 'rudder (steering gear)', "
        "'' using 't_s':(column('rudder_cmd_rad')*r2d) with steps title 'command held'\n";
+  // What the sea and the ship did: the wave elevation at G, the surge speed (surf-riding shows as
+  // a jump towards the wave celerity), and the track with the capsize marked.
+  g << "set output 'ship.png'\nset multiplot layout 2,1 title '" << title << "'\nunset title\n"
+    << "set ylabel 'wave elevation at G [m] (up)'\n"
+    // Calm water: a flat zero line needs a range of its own (gnuplot: "empty y range").
+    << "stats 'states.csv' using (column('wave_elevation_m')) nooutput\n"
+    << "if (STATS_max == STATS_min) set yrange [STATS_min - 1:STATS_max + 1]\n"
+    << "plot 'states.csv' using 't_s':'wave_elevation_m' with lines title 'incident wave at G'\n"
+    << "set autoscale y\n"
+    << "set ylabel 'surge speed u [m/s]'\n"
+    << "plot 'states.csv' using 't_s':'u_mps' with lines title 'surge speed'\n"
+    << "unset multiplot\n";
+  g << "unset arrow 1\nunset label 1\nset output 'track.png'\nset title '" << title << "'\n"
+    << "set xlabel 'east y [m]'\nset ylabel 'north x [m]'\nset size ratio -1\n"
+    << "plot 'states.csv' using 'y_m':'x_m' with lines title 'track of G'";
+  if (s.capsized && s.final_state) {
+    g << ", '-' using 1:2 with points pt 2 ps 3 lc rgb 'red' title 'capsize'\n"
+      << s.final_state->eta[1] << "," << s.final_state->eta[0] << "\ne\n";  // the datafile separator
+  } else {
+    g << "\n";
+  }
+  g << "set size noratio\nset xlabel 't [s]'\n" << capsize.str();
   if (have_stats) {
     g << "set output 'step_time.png'\nset ylabel 'wall time [ms]'\n"
       << "plot 'solver_stats.csv' using 't_s':(column('wall_step_s')*1000) with impulses "
@@ -264,7 +335,7 @@ int cmd_plot(const std::string& log, const std::string& out_dir) {
   }
   const std::string cmd = "gnuplot '" + (dir / "plots.gp").string() + "'";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + cmd);
-  std::cout << "shipsim-log: wrote " << (dir / "motions.png").string() << ", rudder.png"
+  std::cout << "shipsim-log: wrote " << (dir / "motions.png").string() << ", rudder.png, ship.png, track.png"
             << (have_stats ? ", step_time.png, stiffness.png" : "") << " in " << dir.string()
             << "\n";
   return 0;
@@ -281,9 +352,6 @@ int main(int argc, char** argv) {
   int every = 10;
   po::options_description own("shipsim-log options");
   own.add_options()
-      ("command", po::value<std::string>(&command),
-       "summary | csv | info | gaps | compare | plot")
-      ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "the .lcmlog file(s)")
       ("json", "summary, gaps, compare: JSON")
       ("channel", po::value<std::string>(&ch), "csv: the channel to tabulate")
       ("signals", po::value<std::string>(&signals),
@@ -293,10 +361,14 @@ int main(int argc, char** argv) {
       ("out", po::value<std::string>(&out_dir), "plot: output directory")
       ("every", po::value<int>(&every), "follow: print every N-th state (default 10)")
       ("silence", po::value<double>(&silence), "follow: give up after this long without a message [s]");
+  // The command and the logs: positional words, not options (and not in --help's option list).
+  po::options_description words;
+  words.add_options()
+      ("command", po::value<std::string>(&command), "")
+      ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "");
   // Positional form: shipsim-log COMMAND LOG [LOG] [options]
-  const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out", "--config",
-                                            "--set", "--lcm-url", "--command", "--log",
-                                            "--every", "--silence"};
+  const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out",
+                                            "--lcm-url", "--every", "--silence"};
   std::vector<std::string> args = {argv[0]};
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -313,7 +385,8 @@ int main(int argc, char** argv) {
   }
   std::vector<char*> ptrs;
   for (auto& a : args) ptrs.push_back(a.data());
-  auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog, kUsage, own, false);
+  auto cl = parse_command_line(static_cast<int>(ptrs.size()), ptrs.data(), prog, kUsage, own, false,
+                               false, words);
   return guarded_main(prog, [&]() -> int {
     if (command.empty()) throw ConfigError("expected a command and a log (see --help)");
     if (command == "follow") {

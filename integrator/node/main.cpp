@@ -20,10 +20,12 @@
 #include <shipsim/force_request_t.hpp>
 #include <shipsim/hull_properties_t.hpp>
 #include <shipsim/rudder_cmd_t.hpp>
+#include <shipsim/wave_field_t.hpp>
 
 #include "hull_properties_message.hpp"
 #include "message_recorder.hpp"
 #include "shipsim/cli.hpp"
+#include "shipsim/wave_message.hpp"
 
 namespace {
 
@@ -174,7 +176,8 @@ class LcmRudderClient final : public RudderSource {
     waiting_for_ = s.seq;
     answered_ = false;
     const auto t0 = Clock::now();
-    const auto msg = to_message(s);
+    // Re-sent exactly as first published (the recorder adds the wave elevation at G).
+    const auto msg = recorder_ ? recorder_->state_message(s) : to_message(s);
     while (!node_.wait_until([this] { return answered_; }, timing_.retry_s)) {
       if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
       if (seconds_since(t0) >= timing_.timeout_s) {
@@ -233,12 +236,15 @@ class LcmRudderClient final : public RudderSource {
     }
     if (!stop_requested()) std::this_thread::sleep_until(t);
   }
+  // The recorder whose STATE messages a re-sent state repeats.
+  void set_recorder(const MessageRecorder* r) { recorder_ = r; }
 
  private:
   LcmNode& node_;
   Timing timing_;
   LcmForceClient& forces_;
   const bool realtime_;
+  const MessageRecorder* recorder_ = nullptr;
   std::int64_t waiting_for_ = -1;
   double cmd_ = 0;
   bool answered_ = false;
@@ -255,9 +261,10 @@ int main(int argc, char** argv) {
                                "The master clock: integrates the ship over LCM (lock-step, or paced to "
                                "the wall clock with run.realtime_factor).");
   return guarded_main(prog, [&]() -> int {
-    const RunSettings settings = RunSettings::from_config(cl.config);
+    RunSettings settings = RunSettings::from_config(cl.config);
     if (cl.check_only) return 0;
     install_stop_handlers();
+    settings.interrupted = [] { return stop_requested(); };  // the run ends with its log complete
     const Timing timing{cl.config.number("run.rpc_retry_s"), cl.config.number("run.node_timeout_s")};
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "integrator", cl.force_lcm_url);
@@ -273,8 +280,26 @@ int main(int argc, char** argv) {
       if (!have_props) props = received;
       have_props = true;
     });
-    if (!node.wait_until([&] { return have_props; }, startup)) {
+    // The sea, for the wave elevation at G each state carries (shipsim-wave latches it).
+    wave::WaveField sea;
+    bool have_sea = false;
+    node.subscribe<wave_field_t>(channel::kWaveField, [&](const wave_field_t& m) {
+      if (have_sea) return;
+      wave::WaveField f;
+      if (!wave::from_message(m, f)) {
+        node.reject(channel::kWaveField, "invalid wave field");
+        return;
+      }
+      sea = std::move(f);
+      have_sea = true;
+    });
+    if (!node.wait_until([&] { return have_props && have_sea; }, startup)) {
       if (stop_requested()) return 1;
+      if (have_props) {
+        std::cerr << prog << ": error: no " << channel::kWaveField
+                  << " from wave_model (shipsim-wave) within " << startup << " s\n";
+        return 1;
+      }
       std::cerr << prog << ": error: no " << channel::kHullProperties
                 << " from hull_forces (shipsim-hull) within " << startup << " s\n";
       return 1;
@@ -287,9 +312,13 @@ int main(int argc, char** argv) {
         },
         "lcm", cl.config.integer("run.seed"));
     recorder.set_method(settings.method);
+    recorder.set_wave_field(sea);
+    rudder.set_recorder(&recorder);
     const RunResult r = run_simulation(settings, cl.config, props, forces, rudder, recorder);
     node.report_rejected(std::cerr, prog);
-    if (r.exit_code != 0) {
+    if (r.interrupted) {
+      std::cerr << prog << ": " << r.error << "\n";
+    } else if (r.exit_code != 0) {
       std::cerr << prog << ": error: " << r.error << "\n";
     } else if (r.capsized) {
       std::cout << prog << ": capsized at t = " << r.capsize_time << " s\n";

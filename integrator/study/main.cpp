@@ -71,6 +71,7 @@ std::string last_line(const fs::path& file) {
 struct Runner {
   fs::path bin_dir, launcher, out_dir, scenario;
   std::vector<std::string> sets;
+  mutable int runs = 0;  // every run made: references, repeats, refinements
 
   // One run; returns its log path, or throws with the run's last output line.
   std::string run(const std::string& label, const std::string& transport,
@@ -89,6 +90,7 @@ struct Runner {
     for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
     for (const auto& s : extra_sets) argv.insert(argv.end(), {"--set", s});
     const fs::path output = dir / "output.txt";
+    ++runs;
     const int rc = run_child(argv, output, env);
     const fs::path log = dir / "run.lcmlog";
     if (rc != 0 || !fs::exists(log))
@@ -116,7 +118,6 @@ int main(int argc, char** argv) {
   bool adaptive = false, json = false, refine = false;
   po::options_description own("shipsim-study options");
   own.add_options()
-      ("scenario", po::value<std::string>(&scenario), "scenario file (required)")
       ("methods", po::value<std::string>(&methods_arg),
        "all, or a comma-separated list of integration methods (default all)")
       ("h", po::value<double>(&h), "fixed step [s] (default: the scenario's integrator.h)")
@@ -131,8 +132,11 @@ int main(int argc, char** argv) {
       ("json", po::bool_switch(&json), "print study.json on stdout");
   auto cl = parse_command_line(argc, argv, prog,
                                "Runs a scenario with every integration method and compares them "
-                               "(the paper's Tables 1 and 2, time consumption, figures).",
+                               "(the paper's Tables 1 and 2, time consumption, figures).\n"
+                               "Example: shipsim-study scenarios/capsize.ini --methods rk4,radau-iia-3 "
+                               "--out out/study",
                                own, false);
+  scenario = cl.config_file;  // --scenario, --config or the positional scenario
   return guarded_main(prog, [&]() -> int {
     // Everything is validated before anything runs or is written.
     if (scenario.empty()) throw ConfigError("--scenario FILE is required");
@@ -281,8 +285,10 @@ int main(int argc, char** argv) {
     if (json) {
       study::write_json(st, std::cout);
     } else {
-      std::cout << prog << ": " << st.methods.size() << " runs; " << (runner.out_dir / "study.md").string()
-                << "\n";
+      std::cout << prog << ": " << st.methods.size() << " methods, " << runner.runs
+                << " runs (2 references, " << repeats << " timed repeats each"
+                << (refine ? ", the h/2 refinements" : "") << "); "
+                << (runner.out_dir / "study.md").string() << "\n";
     }
     const bool all_failed = std::all_of(st.methods.begin(), st.methods.end(),
                                         [](const auto& r) { return !r.error.empty(); });

@@ -54,6 +54,7 @@ struct Summary {
   std::optional<ship_state_t> final_state;
   double max_abs_roll_deg = 0;
   bool capsized = false;
+  bool interrupted = false;  // the run was stopped by a signal (its last event, kind 5)
   std::optional<double> capsize_time_s;
   std::optional<event_t> final_event;
   std::optional<solver_stats_t> last_stats;
@@ -63,7 +64,8 @@ struct Summary {
   std::int64_t states = 0;
   std::map<std::string, std::int64_t> messages;   // per channel
   std::map<std::string, std::int64_t> seq_gaps;   // missing sequence numbers per channel
-  std::int64_t unknown_messages = 0;              // fingerprint of no shipsim type
+  std::int64_t unknown_messages = 0;              // fingerprint of no shipsim type (LCM's own
+                                                  // LCM_SELF_TEST messages are not counted)
   std::int64_t bad_messages = 0;                  // known fingerprint, failed to decode
   // Real-time mode (run.realtime_factor > 0; absent in lock-step), from the SOLVER_STATS.
   struct Realtime {
@@ -78,13 +80,27 @@ struct Summary {
   std::optional<Realtime> realtime;
   // Turning circle and capsize mechanism (shipsim/manoeuvres.hpp).
   Manoeuvres manoeuvres;
-  // Zig-zag (autopilot.law = zigzag): overshoot angles after each rudder reversal [deg], the
-  // manoeuvre's angle [deg] and L/V [s] at the initial speed.
-  std::vector<double> zigzag_overshoots_deg;
-  double zigzag_angle_deg = 0, length_over_speed_s = 0;
+  // A zig-zag run (autopilot.law = zigzag): the overshoots after the first two rudder reversals
+  // and what the IMO manoeuvring standards (MSC.137(76)) compare them with.
+  struct ZigZag {
+    double rudder_deg = 0, heading_deg = 0;  // the manoeuvre: 10/10, 20/20, ...
+    double l_over_v_s = 0;                   // Lpp / initial speed, the standards' time scale [s]
+    int reversals = 0;                       // rudder reversals in the log
+    std::optional<double> first_overshoot_deg, first_overshoot_t_s;
+    std::optional<double> second_overshoot_deg, second_overshoot_t_s;
+    std::optional<double> first_execute_t_s;  // the first rudder execute [s]
+    std::optional<double> imo_first_limit_deg, imo_second_limit_deg;  // 10/10 and 20/20 only
+  };
+  std::optional<ZigZag> zigzag;
 };
 
+// Throws ConfigError for a file that is not an LCM log (a non-empty file whose first bytes are
+// not an LCM event's sync word), std::runtime_error if it cannot be opened.
 Summary summarize(const std::string& path);
+// "end", "capsize", "error", "stiffness", "info", "interrupted" (event_t.kind), else "unknown".
+std::string event_kind_name(int kind);
+// Checks that `path` starts like an LCM log (or is empty); throws ConfigError naming it otherwise.
+void require_lcm_log(const std::string& path);
 void write_json(const Summary& s, std::ostream& out);
 void write_text(const Summary& s, std::ostream& out);
 

@@ -46,7 +46,7 @@ for t in $(seq 1 "$trials"); do
       grep -o ':[0-9]*' | tr -d ':' | awk '{ s += $1 } END { print s + 0 }')
     lost=$((lost + gaps))
     check "trial $t launch $k: no seq gaps ($gaps messages lost)" [ "$gaps" = 0 ]
-    check "trial $t launch $k: reached t_end = 60 s" grep -q '"final_state":{"t":60,' "$TMP/t$t-$k/summary.json"
+    check "trial $t launch $k: reached t_end = 60 s" grep -q '"final_state":{"t_s":60,' "$TMP/t$t-$k/summary.json"
   done
 done
 stop_hogs
