@@ -341,13 +341,13 @@ TEST(ZigZagShip, Imo10And20ManoeuvresInProcess) {
   EXPECT_NEAR(b.overshoots_deg[0], 10.10, 0.1);
   for (std::size_t i = 1; i < b.overshoots_deg.size(); ++i) EXPECT_NEAR(b.overshoots_deg[i], 10.9, 0.4) << i;
   // IMO MSC.137(76), 5.4.2: 10/10 first overshoot at most 5 + (L/V)/2 deg for 10 s <= L/V < 30 s
-  // (L/V = 34.5 m / 3 m/s = 11.5 s: 10.75 deg), the second at most 15 deg more; 20/20 first at
+  // (L/V = 34.5 m / 3 m/s = 11.5 s: 10.75 deg), the second at most 17.5 + 0.75 L/V (26.125 deg); 20/20 first at
   // most 25 deg. This ship meets them with a margin.
   const double l_over_v = 34.5 / 3.0;
   ASSERT_GE(l_over_v, 10.0);
   ASSERT_LT(l_over_v, 30.0);
   EXPECT_LE(a.overshoots_deg[0], 5 + l_over_v / 2);
-  EXPECT_LE(a.overshoots_deg[1], 5 + l_over_v / 2 + 15);
+  EXPECT_LE(a.overshoots_deg[1], 17.5 + 0.75 * l_over_v);
   EXPECT_LE(b.overshoots_deg[0], 25.0);
   std::printf("zigzag 10/10: %d reversals, overshoots", a.reversals);
   for (double o : a.overshoots_deg) std::printf(" %.2f", o);
