@@ -101,6 +101,25 @@ std::function<std::string(const std::string&)> matrix6() {
            "spaces, or empty for the value from the hull";
   };
 }
+// Empty, or exactly `n` comma-separated numbers (each >= 0 when `non_negative`); `what` names them.
+std::function<std::string(const std::string&)> numbers(std::size_t n, bool non_negative_only,
+                                                      const std::string& what) {
+  return [=](const std::string& s) -> std::string {
+    if (s.empty()) return "";
+    std::vector<std::string> items;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) items.push_back(trim(item));
+    bool ok = items.size() == n && s.back() != ',';
+    for (const auto& it : items) {
+      double v = 0;
+      ok = ok && parse_double(it, v) && (!non_negative_only || v >= 0);
+    }
+    return ok ? "" : std::to_string(n) + " comma-separated " +
+                         (non_negative_only ? "numbers >= 0 " : "numbers ") + what +
+                         ", or empty";
+  };
+}
 std::function<std::string(const std::string&)> any_text() {
   return [](const std::string&) { return std::string(); };
 }
@@ -186,6 +205,27 @@ std::vector<KeySpec> build_schema() {
        "hull file (relative to the scenario file) or a built-in: box:L=..,B=..,D=.., "
        "wigley:L=..,B=..,T=..,D=..",
        non_empty_text(), true},
+      // Mesh hulls (ship.hull = FILE.stl) and a loading from the user (hull_forces/mesh_hull.cpp,
+      // hull_forces/loading.cpp): each loading key is an alternative to an older one.
+      {"ship.mesh_x", "forward", "STL hull: direction of the mesh's +x (forward or aft)",
+       one_of({"forward", "aft"})},
+      {"ship.mesh_z", "up", "STL hull: direction of the mesh's +z (up or down); y follows from a "
+       "right-handed frame", one_of({"up", "down"})},
+      {"ship.mesh_scale", "1", "STL hull: factor from the file's units to m (1000 mm: 0.001)",
+       positive()},
+      {"ship.mass_kg", "", "mass of the ship [kg] (instead of ship.draft_m): draft and trim follow "
+       "from the mass and G", optional_positive("ship.draft_m")},
+      {"ship.cog_mesh_m", "", "STL hull: G in the mesh's own coordinates as written in the file "
+       "(instead of ship.kg_m and ship.lcg_m)", numbers(3, false, "x,y,z (the file's units)")},
+      {"ship.radii_of_gyration_m", "", "radii of gyration about G [m] (instead of the *_over_b and "
+       "*_over_l keys)", numbers(3, true, "kxx,kyy,kzz [m]")},
+      {"ship.added_mass", "", "diagonal added mass about G, replacing strip theory [kg, kg m^2]",
+       numbers(6, false, "a11,a22,a33,a44,a55,a66 [kg, kg m^2]")},
+      {"ship.damping_linear", "", "linear damping about G, replacing every computed radiation and "
+       "roll damping term [N s/m, N m s]", numbers(6, true, "b1,...,b6 [N s/m, N m s]")},
+      {"ship.damping_quadratic", "", "quadratic damping about G (with ship.damping_linear or alone; "
+       "replaces the computed terms too) [N s^2/m^2, N m s^2]",
+       numbers(6, true, "c1,...,c6 [N s^2/m^2, N m s^2]")},
       {"ship.stations", "41", "sections of the hull mesh", integer_in(3, 401)},
       {"ship.points_per_side", "16", "contour points per half section", integer_in(3, 200)},
       {"ship.draft_m", "", "draft at G's station [m]; empty: the hull file's design draft",

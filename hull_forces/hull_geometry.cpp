@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "shipsim/config.hpp"
+#include "shipsim/mesh_hull.hpp"
+#include "shipsim/stl_reader.hpp"
 
 namespace shipsim::hull {
 namespace {
@@ -253,7 +255,7 @@ void resample(HullGeometry& g, int stations, int pps) {
 }
 
 HullGeometry load_hull(const std::string& spec, const std::filesystem::path& base_dir,
-                       int stations, int pps) {
+                       int stations, int pps, const MeshFrame* frame) {
   if (spec.rfind("box:", 0) == 0) return box_hull(spec, stations, pps);
   if (spec.rfind("wigley:", 0) == 0) return wigley_hull(spec, false, stations, pps);
   if (spec.rfind("modified-wigley:", 0) == 0) return wigley_hull(spec, true, stations, pps);
@@ -264,10 +266,14 @@ HullGeometry load_hull(const std::string& spec, const std::filesystem::path& bas
   }
   std::filesystem::path p(spec);
   if (p.is_relative()) p = base_dir / p;
-  std::ifstream f(p);
+  std::ifstream f(p, std::ios::binary);
   if (!f) throw ConfigError(p.string() + ": cannot open the hull file");
   std::stringstream ss;
   ss << f.rdbuf();
+  if (looks_like_stl(ss.str())) {
+    return mesh_hull(ss.str(), p.lexically_normal().string(), frame ? *frame : MeshFrame{},
+                     stations, pps);
+  }
   HullGeometry g = parse_hull_file(ss.str(), p.lexically_normal().string());
   resample(g, stations, pps);
   return g;

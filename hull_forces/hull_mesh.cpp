@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include "shipsim/mesh_hull.hpp"
+
 namespace shipsim::hull {
 
 void HullMesh::translate(const Eigen::Vector3d& origin) {
@@ -22,6 +24,7 @@ double HullMesh::enclosed_volume() const {
 }
 
 HullMesh build_mesh(const HullGeometry& g) {
+  if (g.surface) return g.surface->body;  // an STL hull: its own triangles
   HullMesh m;
   const size_t n = g.sections.front().points.size();
   bool need_keel_point = false;

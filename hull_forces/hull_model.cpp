@@ -5,30 +5,13 @@
 
 #include <Eigen/Cholesky>
 
+#include "shipsim/loading.hpp"
 #include "shipsim/strip_theory.hpp"
 
 namespace shipsim::hull {
 namespace {
 constexpr double kRho = wave::kWaterDensity;
 
-HullGeometry geometry_from(const Config& c) {
-  return load_hull(c.str("ship.hull"), c.path("ship.hull").parent_path(),
-                   static_cast<int>(c.integer("ship.stations")),
-                   static_cast<int>(c.integer("ship.points_per_side")));
-}
-
-LoadingCondition loading_from(const Config& c, const HullGeometry& g) {
-  LoadingCondition lc;
-  lc.draft = c.optional_number("ship.draft_m").value_or(g.design_draft);
-  lc.kg = c.optional_number("ship.kg_m").value_or(g.kg);
-  lc.lcg = c.optional_number("ship.lcg_m");
-  lc.kxx_over_b = c.optional_number("ship.kxx_over_b").value_or(g.kxx_over_b);
-  lc.kyy_over_l = c.optional_number("ship.kyy_over_l").value_or(g.kyy_over_l);
-  lc.kzz_over_l = c.optional_number("ship.kzz_over_l").value_or(g.kzz_over_l);
-  if (lc.draft >= g.depth) c.fail("ship.draft_m", "must be below the depth " +
-                                  std::to_string(g.depth) + " m of " + g.source);
-  return lc;
-}
 }  // namespace
 
 const std::array<std::string, kNumTerms>& term_names() {
@@ -39,7 +22,7 @@ const std::array<std::string, kNumTerms>& term_names() {
 }
 
 HullModel::HullModel(const Config& c)
-    : hydro_(std::make_unique<Hydrostatics>(geometry_from(c), loading_from(c, geometry_from(c)))),
+    : hydro_(hydrostatics_from(c)),
       pressure_(hydro_->mesh()) {
   const HullGeometry& g = hydro_->geometry();
   const LoadingCondition& lc = hydro_->loading();
@@ -62,6 +45,8 @@ HullModel::HullModel(const Config& c)
   props_.gm = part.gm_m;
   props_.inertia = hydro_->inertia();
   props_.added_mass = strip_added_mass(g, lc.draft, cg.x(), cg.z(), mass);
+  user_ = coefficients_from(c);
+  if (user_.added_mass) props_.added_mass = user_.added_mass->asDiagonal();
   linear_ = c.str("forces.model") == "linear";
   if (linear_) {
     if (auto a = parse_matrix(c.str("linear.a"))) props_.added_mass = *a;
@@ -152,6 +137,13 @@ HullModel::HullModel(const Config& c)
              ? strip_.b55
              : 2 * c.number("ship.pitch_damping_ratio") * std::sqrt(M(4, 4) * std::max(c55, 0.0));
 
+  if (user_.damping) {  // the user's coefficients replace strip theory and Ikeda
+    b33_ = user_.linear(2);
+    b44_ = user_.linear(3);
+    b44q_ = user_.quadratic(3);
+    b55_ = user_.linear(4);
+    roll_source_ = heave_pitch_source_ = "user (ship.damping_linear, ship.damping_quadratic)";
+  }
   diffraction_on_ = c.str("forces.diffraction") == "on";
   diffraction_ = Diffraction(g, lc.draft, cg.x(), cg.z());
   z_eq_ = eq.z;
@@ -205,6 +197,13 @@ HullModel::HullModel(const Config& c)
   static const wave::WaveField calm;
   pressure_.integrate(calm, 0.0, pose, pf);
   resistance_factor_ = 0.5 * kRho * pf.wetted_area * c.number("ship.resistance_coefficient");
+  // A mesh hull at rest has no resistance unless the scenario gives its coefficient; with the
+  // user's damping at zero speed nothing else damps (Clarke's terms act through hypot(u, v)).
+  const bool at_rest = props_.service_speed == 0;
+  if (at_rest && ((g.surface && !c.is_set("ship.resistance_coefficient")) || user_.damping)) {
+    resistance_factor_ = 0;
+  }
+  manoeuvring_on_ = !(at_rest && user_.damping);
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
 }
 
@@ -248,7 +247,11 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
                                       0.0);
   nu_r.head<3>() -= R.transpose() * current_earth;
 
-  if (linear_) {
+  if (user_.damping) {
+    b[kDamping] = -(user_.linear.array() * nu_r.array() +
+                    user_.quadratic.array() * nu_r.array() * nu_r.array().abs())
+                       .matrix();
+  } else if (linear_) {
     b[kDamping] = -lin_b_ * nu_r;
   } else {
     b[kDamping].setZero();
@@ -261,7 +264,8 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   } else {
     b[kDiffraction].setZero();
   }
-  b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
+  b[kManoeuvring].setZero();
+  if (manoeuvring_on_) b[kManoeuvring] = clarke_force(clarke_, props_.lpp, nu_r(0), nu_r(1), nu_r(5), kRho) +
                     cross_flow_force(cross_flow_, nu_r(1), nu_r(5), kRho);
   b[kRudder] = rudder_force(rudder_, nu_r, y(idx::delta), kRho);
   b[kPropulsion].setZero();

@@ -20,6 +20,10 @@ shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp u
   unit/hull_diffraction_test.cpp unit/hull_roll_damping_test.cpp unit/hull_radiation_test.cpp)
 target_link_libraries(hull_test PRIVATE shipsim_hull)
 
+# STL hulls: reading, repair, rejection, frames, round trips (hull_forces/stl_reader.cpp, mesh_hull.cpp).
+shipsim_unit_test(mesh_hull_test unit/stl_reader_test.cpp)
+target_link_libraries(mesh_hull_test PRIVATE shipsim_hull)
+
 shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
   support/allocation_counter.cpp
   unit/order_conditions_test.cpp unit/stiffness_test.cpp unit/auto_switching_test.cpp)

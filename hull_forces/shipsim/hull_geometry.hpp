@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct RudderGeometry {
   double z = 0;     // centre of pressure above the baseline [m]
 };
 
+struct MeshSurface;  // shipsim/mesh_hull.hpp
+struct MeshFrame;
+
 struct HullGeometry {
   std::string name;
   std::string source;   // file path or built-in spec
@@ -37,14 +41,18 @@ struct HullGeometry {
   RudderGeometry rudder;
   double bilge_keel_breadth = 0, bilge_keel_length = 0;  // [m] (roll-damping estimates)
   std::vector<Section> sections;  // sorted by x
+  // An STL hull's own surface (build_mesh returns it as it is; the sections are cut from it).
+  std::shared_ptr<const MeshSurface> surface;
 };
 
 // Loads a hull: a built-in spec ("box:L=40,B=8,D=4", "wigley:L=3,B=0.3,T=0.1875,D=0.25",
 // "modified-wigley:L=2,B=0.3,T=0.125,D=0.2") or a hull file (docs: hulls/README.md), resolved
 // against `base_dir`. Built-ins are sampled at `stations` stations with `points_per_side` points.
 // Throws ConfigError naming the file and line (or the spec) and what is allowed.
+// A file is an STL mesh or a hull file by its content (not its name); `frame` places an STL's
+// coordinates (shipsim/mesh_hull.hpp).
 HullGeometry load_hull(const std::string& spec, const std::filesystem::path& base_dir,
-                       int stations, int points_per_side);
+                       int stations, int points_per_side, const MeshFrame* frame = nullptr);
 
 // Parses hull-file text; `origin` names it in messages.
 HullGeometry parse_hull_file(const std::string& text, const std::string& origin);

@@ -12,6 +12,7 @@
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/linear_model.hpp"
+#include "shipsim/loading.hpp"
 #include "shipsim/manoeuvring.hpp"
 #include "shipsim/radiation_2d.hpp"
 #include "shipsim/roll_damping.hpp"
@@ -82,6 +83,8 @@ class HullModel {
   double z_eq_ = 0, theta_eq_ = 0;
   double resistance_factor_ = 0;  // (1/2) rho S C_T
   double thrust_ = 0;             // constant thrust that holds the service speed
+  UserCoefficients user_;         // ship.added_mass, ship.damping_* (shipsim/loading.hpp)
+  bool manoeuvring_on_ = true;
 };
 
 }  // namespace shipsim::hull

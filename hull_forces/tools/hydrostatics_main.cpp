@@ -3,15 +3,24 @@
 // wave's crest or trough at midship, from the same pressure integration the simulation uses:
 //   shipsim-hydrostatics --hull SPEC (--draft T | --displacement V) --kg KG [--heel 0,5,...,90]
 //     [--free-trim] [--wave-height H --wave-length L --crest-at-midship|--trough-at-midship]
-//     [--stations N] [--points-per-side N] [--json]
+//     [--stations N] [--points-per-side N] [--write-stl FILE] [--json]
+//   shipsim-hydrostatics --config SCENARIO [the options above override the scenario]
+// SPEC may be an STL mesh (shipsim/mesh_hull.hpp); the IMO 2008 IS Code general criteria
+// (capsize_physics.md 1.1) are evaluated on a 1-degree GZ curve to 90 degrees.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
+#include <fstream>
+
 #include "shipsim/cli.hpp"
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/loading.hpp"
+#include "shipsim/mesh_hull.hpp"
+#include "shipsim/stability_criteria.hpp"
+#include "shipsim/stl_reader.hpp"
 
 namespace {
 
@@ -19,6 +28,13 @@ using namespace shipsim;
 
 std::string num(double v) {
   std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string exact(double v) {
+  std::ostringstream s;
+  s.precision(17);
   s << v;
   return s.str();
 }
@@ -88,16 +104,27 @@ int main(int argc, char** argv) {
       ("stations", po::value<int>(&stations), "sections of the hull mesh (3..401, default 41)")
       ("points-per-side", po::value<int>(&points),
        "contour points per half section (3..200, default 16)")
+      ("write-stl", po::value<std::string>(),
+       "write the hull surface the simulation integrates over as ASCII STL (x forward of the "
+       "aft end, y to port, z up from the baseline; full double precision) to FILE")
       ("json", "print JSON");
   const std::string purpose =
       "Hydrostatic particulars and the GZ curve (constant displacement, free sinkage) of a hull,\n"
       "in calm water or on a wave crest or trough (incident pressure with the Smith effect, as\n"
-      "the simulation uses).";
+      "the simulation uses). With --config the hull, mass and G come from the scenario\n"
+      "(ship.hull, ship.mass_kg or ship.draft_m, ship.cog_mesh_m or ship.kg_m/lcg_m, ship.mesh_*);\n"
+      "--hull/--draft/--displacement/--kg override it. Water density 1025 kg/m^3, g = 9.81 m/s^2.\n"
+      "Prints the IMO 2008 IS Code general criteria (Part A 2.2) with value, limit and pass/fail.\n"
+      "Example: shipsim-hydrostatics --config scenarios/wigley_stl.ini --free-trim --json";
   auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
     // Every mistake is one line naming the option and what is allowed (exit 2).
-    if (hull_spec.empty()) throw ConfigError("--hull is required: a hull file or a built-in spec");
+    const bool from_scenario = !cl.config_file.empty();
+    if (hull_spec.empty() && !from_scenario) {
+      throw ConfigError("--hull is required: a hull file, an STL mesh or a built-in spec (or "
+                        "--config SCENARIO)");
+    }
     if (stations < 3 || stations > 401) {
       throw ConfigError("--stations " + std::to_string(stations) + ": expected 3..401");
     }
@@ -105,16 +132,67 @@ int main(int argc, char** argv) {
       throw ConfigError("--points-per-side " + std::to_string(points) + ": expected 3..200");
     }
     const bool by_draft = vm.count("draft") > 0, by_volume = vm.count("displacement") > 0;
-    if (by_draft == by_volume) {
-      throw ConfigError(std::string(by_draft ? "--draft and --displacement were both given"
-                                             : "neither --draft nor --displacement was given") +
-                        ": give --draft T [m] or --displacement V [m^3]");
+    if (by_draft && by_volume) {
+      throw ConfigError("--draft and --displacement were both given: give --draft T [m] or "
+                        "--displacement V [m^3]");
     }
-    if (!vm.count("kg")) throw ConfigError("--kg is required: the height of G above the keel [m]");
-    const double kg = vm["kg"].as<double>();
-    if (!(kg > 0) || !std::isfinite(kg)) {
-      throw ConfigError("--kg " + num(kg) + ": expected a height > 0 [m]");
+    if (!from_scenario && !by_draft && !by_volume) {
+      throw ConfigError("neither --draft nor --displacement was given: give --draft T [m] or "
+                        "--displacement V [m^3]");
     }
+    if (!from_scenario && !vm.count("kg")) {
+      throw ConfigError("--kg is required: the height of G above the keel [m]");
+    }
+    if (vm.count("kg")) {
+      const double kg = vm["kg"].as<double>();
+      if (!(kg > 0) || !std::isfinite(kg)) {
+        throw ConfigError("--kg " + num(kg) + ": expected a height > 0 [m]");
+      }
+    }
+    // The scenario (or the defaults and --set) with the command line's hull and resolution.
+    std::vector<std::string> overrides = cl.overrides;
+    if (!hull_spec.empty()) overrides.push_back("ship.hull=" + hull_spec);
+    if (vm.count("stations") || !from_scenario) {
+      overrides.push_back("ship.stations=" + std::to_string(stations));
+    }
+    if (vm.count("points-per-side") || !from_scenario) {
+      overrides.push_back("ship.points_per_side=" + std::to_string(points));
+    }
+    const Config base = Config::load(cl.config_file, overrides);
+    const hull::HullGeometry g = hull::geometry_from(base);
+    stations = static_cast<int>(base.integer("ship.stations"));
+    points = static_cast<int>(base.integer("ship.points_per_side"));
+    // The command line's loading replaces the scenario's.
+    if (by_draft) {
+      const double d = vm["draft"].as<double>();
+      if (!(d > 0) || !(d < g.depth)) {
+        throw ConfigError("--draft " + num(d) + ": expected a draft > 0 and below the " +
+                          "depth " + num(g.depth) + " m of " + g.source);
+      }
+      overrides.push_back("ship.draft_m=" + exact(d));
+      overrides.push_back("ship.mass_kg=");
+    } else if (by_volume) {
+      const double v = vm["displacement"].as<double>();
+      double d = 0;
+      try {
+        d = hull::draft_for_volume(g, v);
+      } catch (const std::domain_error& e) {
+        throw ConfigError("--displacement " + num(v) + ": " + e.what());
+      }
+      overrides.push_back("ship.draft_m=" + exact(d));
+      overrides.push_back("ship.mass_kg=");
+    }
+    if (vm.count("kg")) {
+      if (base.is_set("ship.cog_mesh_m") && !base.str("ship.cog_mesh_m").empty()) {
+        const hull::LoadingCondition from_cog = hull::loading_from(base, g);
+        overrides.push_back("ship.lcg_m=" + exact(*from_cog.lcg));
+        overrides.push_back("ship.cog_mesh_m=");
+      }
+      overrides.push_back("ship.kg_m=" + exact(vm["kg"].as<double>()));
+    }
+    const Config config = Config::load(cl.config_file, overrides);
+    const hull::LoadingCondition lc = hull::loading_from(config, g);
+    const double kg = lc.kg;
     const std::vector<double> heels = parse_heels(heel_text);
     const bool free_trim = vm.count("free-trim") > 0;
     std::optional<Wave> wave;
@@ -146,23 +224,6 @@ int main(int argc, char** argv) {
                         " needs a wave: --wave-height H --wave-length L");
     }
 
-    const hull::HullGeometry g = hull::load_hull(hull_spec, ".", stations, points);
-    hull::LoadingCondition lc;
-    lc.kg = kg;
-    if (by_draft) {
-      lc.draft = vm["draft"].as<double>();
-      if (!(lc.draft > 0) || !(lc.draft < g.depth)) {
-        throw ConfigError("--draft " + num(lc.draft) + ": expected a draft > 0 and below the " +
-                          "depth " + num(g.depth) + " m of " + g.source);
-      }
-    } else {
-      const double v = vm["displacement"].as<double>();
-      try {
-        lc.draft = hull::draft_for_volume(g, v);
-      } catch (const std::domain_error& e) {
-        throw ConfigError("--displacement " + num(v) + ": " + e.what());
-      }
-    }
     if (cl.check_only) return 0;
     hull::Hydrostatics h(g, lc);
     const hull::Particulars p = h.particulars();
@@ -184,6 +245,34 @@ int main(int argc, char** argv) {
                         : h.gz(deg2rad(deg), free_trim));
     }
 
+    // IMO 2008 IS Code on the calm-water curve (trim held or free as asked).
+    const hull::StabilityAssessment imo = hull::is_code_2008(
+        [&](double phi) {
+          try {
+            return h.gz(phi, free_trim);
+          } catch (const std::runtime_error&) {
+            return std::nan("");  // no equilibrium at this heel: the criteria using it fail
+          }
+        },
+        p.gm_m);
+    // The mesh integrated over, in hull coordinates (x forward of AP, z above the baseline).
+    const hull::HullMesh& mesh = h.mesh();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& v : mesh.vertices) {
+      const Eigen::Vector3d hv(v.x() + h.cg().x(), v.y(), h.cg().z() - v.z());
+      lo = lo.cwiseMin(hv);
+      hi = hi.cwiseMax(hv);
+    }
+    const double mesh_volume = mesh.enclosed_volume();
+    if (vm.count("write-stl")) {
+      std::vector<Eigen::Vector3d> sv;
+      std::vector<std::array<int, 3>> st;
+      hull::hull_surface(g, sv, st);
+      const std::string file = vm["write-stl"].as<std::string>();
+      std::ofstream out(file, std::ios::binary);
+      out << hull::write_stl_ascii(sv, st, g.name);
+      if (!out) throw ConfigError("--write-stl " + file + ": cannot write the file");
+    }
     const std::string condition = !wave ? "calm" : wave->crest ? "crest" : "trough";
     if (vm.count("json")) {
       JsonWriter j(std::cout);
@@ -208,6 +297,37 @@ int main(int argc, char** argv) {
         j.key("wave_height_m").value(wave->height);
         j.key("wave_length_m").value(wave->length);
       }
+      j.key("mass_kg").value(h.mass());
+      j.key("LCG_m").value(h.cg().x());
+      j.key("mesh").begin_object();
+      j.key("facets").value(static_cast<int>(mesh.triangles.size()));
+      if (g.surface) {
+        j.key("facets_in_file").value(g.surface->facets_in_file);
+        j.key("file_volume_m3").value(g.surface->volume_m3);
+      }
+      j.key("volume_m3").value(mesh_volume);
+      j.key("bbox_min_m").begin_array();
+      for (int i = 0; i < 3; ++i) j.value(lo(i));
+      j.end_array();
+      j.key("bbox_max_m").begin_array();
+      for (int i = 0; i < 3; ++i) j.value(hi(i));
+      j.end_array();
+      j.end_object();
+      j.key("imo_2008_is_code").begin_object();
+      j.key("free_trim").value(free_trim);
+      j.key("all_pass").value(imo.all_pass);
+      j.key("criteria").begin_array();
+      for (const auto& c : imo.criteria) {
+        j.begin_object();
+        j.key("clause").value(c.clause);
+        j.key("name").value(c.name);
+        j.key("value").value(c.value);
+        j.key("limit").value(c.limit);
+        j.key("pass").value(c.pass);
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
       j.key("gz").begin_array();
       for (size_t i = 0; i < heels.size(); ++i) {
         j.begin_object();
@@ -231,6 +351,17 @@ int main(int argc, char** argv) {
     std::printf("  GM_m                %12.4f\n", p.gm_m);
     std::printf("  GML_m               %12.4f\n", p.gml_m);
     std::printf("  LCB_m               %12.4f   (forward of AP)\n", p.lcb_m);
+    std::printf("  mass_kg             %12.6g\n", h.mass());
+    std::printf("  LCG_m               %12.4f   (forward of AP)\n", h.cg().x());
+    std::printf("mesh: %zu facets, enclosed volume %.6g m^3, box x %.4g..%.4g, y %.4g..%.4g, "
+                "z %.4g..%.4g m\n", mesh.triangles.size(), mesh_volume, lo.x(), hi.x(), lo.y(),
+                hi.y(), lo.z(), hi.z());
+    std::printf("IMO 2008 IS Code, Part A 2.2 (calm water, %s trim):\n",
+                free_trim ? "free" : "fixed");
+    for (const auto& c : imo.criteria) {
+      std::printf("  %-6s %-46s %9.4f  limit %7.3f  %s\n", c.clause.c_str(), c.name.c_str(),
+                  c.value, c.limit, c.pass ? "pass" : "FAIL");
+    }
     if (wave) {
       std::printf("GZ on a wave H %.4g m, L %.4g m, %s at midship; constant displacement, free "
                   "sinkage%s\n", wave->height, wave->length, wave->crest ? "crest" : "trough",

@@ -17,4 +17,7 @@ function(shipsim_fuzz_target name)
   target_link_options(${name} PRIVATE ${fuzz_flags})
 endfunction()
 shipsim_fuzz_target(fuzz_scenario scenario_fuzz.cpp)
-shipsim_fuzz_target(fuzz_hull hull_fuzz.cpp ${PROJECT_SOURCE_DIR}/hull_forces/hull_geometry.cpp)
+set(hull_reading ${PROJECT_SOURCE_DIR}/hull_forces/hull_geometry.cpp ${PROJECT_SOURCE_DIR}/hull_forces/hull_mesh.cpp
+  ${PROJECT_SOURCE_DIR}/hull_forces/mesh_hull.cpp ${PROJECT_SOURCE_DIR}/hull_forces/stl_reader.cpp)
+shipsim_fuzz_target(fuzz_hull hull_fuzz.cpp ${hull_reading})
+shipsim_fuzz_target(fuzz_stl stl_fuzz.cpp ${hull_reading})

@@ -1,0 +1,150 @@
+#include "shipsim/loading.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace shipsim::hull {
+namespace {
+
+constexpr double kRho = 1025.0;  // wave::kWaterDensity; the project's default (ship_physics.md 1)
+
+// Set to something (an empty value means the default, as a key left out does).
+bool given(const Config& c, const std::string& key) { return c.is_set(key) && !c.str(key).empty(); }
+
+void exclusive(const Config& c, const std::string& key, const std::vector<std::string>& others) {
+  if (!given(c, key)) return;
+  for (const auto& o : others) {
+    if (given(c, o)) c.fail(key, "give " + key + " or " + o + ", not both");
+  }
+}
+
+}  // namespace
+
+std::vector<double> number_list(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
+MeshFrame mesh_frame_from(const Config& c) {
+  MeshFrame f;
+  f.x_aft = c.str("ship.mesh_x") == "aft";
+  f.z_down = c.str("ship.mesh_z") == "down";
+  f.scale = c.number("ship.mesh_scale");
+  return f;
+}
+
+HullGeometry geometry_from(const Config& c) {
+  const MeshFrame frame = mesh_frame_from(c);
+  HullGeometry g = load_hull(c.str("ship.hull"), c.path("ship.hull").parent_path(),
+                             static_cast<int>(c.integer("ship.stations")),
+                             static_cast<int>(c.integer("ship.points_per_side")), &frame);
+  if (g.surface) {
+    for (const auto& w : g.surface->warnings) std::cerr << "warning: " << w << "\n";
+  } else {
+    for (const char* k : {"ship.mesh_x", "ship.mesh_z", "ship.mesh_scale", "ship.cog_mesh_m"}) {
+      if (given(c, k)) c.fail(k, "applies to an STL hull only; ship.hull is " + g.source);
+    }
+  }
+  return g;
+}
+
+LoadingCondition loading_from(const Config& c, const HullGeometry& g) {
+  exclusive(c, "ship.mass_kg", {"ship.draft_m"});
+  exclusive(c, "ship.cog_mesh_m", {"ship.kg_m", "ship.lcg_m"});
+  exclusive(c, "ship.radii_of_gyration_m",
+            {"ship.kxx_over_b", "ship.kyy_over_l", "ship.kzz_over_l"});
+  LoadingCondition lc;
+  lc.kg = c.optional_number("ship.kg_m").value_or(g.kg);
+  lc.lcg = c.optional_number("ship.lcg_m");
+  if (given(c, "ship.cog_mesh_m")) {
+    const auto v = number_list(c.str("ship.cog_mesh_m"));
+    const Eigen::Vector3d h = mesh_to_hull(*g.surface, Eigen::Vector3d(v[0], v[1], v[2]));
+    if (std::abs(h.y()) > 1e-6 * g.beam) {
+      c.fail("ship.cog_mesh_m", "G is " + std::to_string(h.y()) +
+                                    " m off the centre plane y = 0; only G on it is supported");
+    }
+    if (!(h.z() > 0)) {
+      c.fail("ship.cog_mesh_m", "G is at or below the lowest point of the mesh (" +
+                                    std::to_string(h.z()) + " m above it)");
+    }
+    lc.kg = h.z();
+    lc.lcg = h.x();
+  }
+  if (!(lc.kg > 0)) {
+    c.fail("ship.kg_m", "an STL hull carries no loading: set ship.kg_m (and ship.lcg_m) or "
+                        "ship.cog_mesh_m");
+  }
+  if (given(c, "ship.mass_kg")) {
+    const double mass = c.number("ship.mass_kg");
+    try {
+      lc.draft = draft_for_volume(g, mass / kRho);
+    } catch (const std::domain_error& e) {
+      c.fail("ship.mass_kg", std::string("the hull cannot float at this mass (rho = 1025 kg/m^3): ") +
+                                 e.what());
+    }
+  } else {
+    lc.draft = c.optional_number("ship.draft_m").value_or(g.design_draft);
+    if (!(lc.draft > 0)) {
+      c.fail("ship.draft_m", "an STL hull carries no loading: set ship.draft_m or ship.mass_kg");
+    }
+  }
+  if (lc.draft >= g.depth) {
+    c.fail(given(c, "ship.mass_kg") ? "ship.mass_kg" : "ship.draft_m",
+           "the draft must be below the depth " + std::to_string(g.depth) + " m of " + g.source);
+  }
+  if (given(c, "ship.radii_of_gyration_m")) {
+    const auto k = number_list(c.str("ship.radii_of_gyration_m"));
+    for (double v : k) {
+      if (!(v > 0)) c.fail("ship.radii_of_gyration_m", "each radius must be > 0");
+    }
+    lc.kxx_over_b = k[0] / g.beam;
+    lc.kyy_over_l = k[1] / g.lpp;
+    lc.kzz_over_l = k[2] / g.lpp;
+  } else {
+    lc.kxx_over_b = c.optional_number("ship.kxx_over_b").value_or(g.kxx_over_b);
+    lc.kyy_over_l = c.optional_number("ship.kyy_over_l").value_or(g.kyy_over_l);
+    lc.kzz_over_l = c.optional_number("ship.kzz_over_l").value_or(g.kzz_over_l);
+  }
+  return lc;
+}
+
+std::unique_ptr<Hydrostatics> hydrostatics_from(const Config& c) {
+  const HullGeometry g = geometry_from(c);
+  return std::make_unique<Hydrostatics>(g, loading_from(c, g));
+}
+
+UserCoefficients coefficients_from(const Config& c) {
+  UserCoefficients u;
+  if (given(c, "ship.added_mass")) {
+    if (c.str("forces.model") == "linear" && given(c, "linear.a")) {
+      c.fail("ship.added_mass", "give ship.added_mass or linear.a, not both");
+    }
+    const auto a = number_list(c.str("ship.added_mass"));
+    u.added_mass = Eigen::Map<const Vector6>(a.data());
+  }
+  u.damping = given(c, "ship.damping_linear") || given(c, "ship.damping_quadratic");
+  if (u.damping) {
+    for (const char* k : {"ship.roll_damping", "ship.roll_damping_ratio",
+                          "ship.roll_damping_quadratic", "ship.heave_pitch_damping",
+                          "ship.heave_damping_ratio", "ship.pitch_damping_ratio", "linear.b"}) {
+      if (given(c, k)) {
+        c.fail(given(c, "ship.damping_linear") ? "ship.damping_linear" : "ship.damping_quadratic",
+               std::string("replaces the computed damping; give it or ") + k + ", not both");
+      }
+    }
+    if (given(c, "ship.damping_linear")) {
+      u.linear = Eigen::Map<const Vector6>(number_list(c.str("ship.damping_linear")).data());
+    }
+    if (given(c, "ship.damping_quadratic")) {
+      u.quadratic = Eigen::Map<const Vector6>(number_list(c.str("ship.damping_quadratic")).data());
+    }
+  }
+  return u;
+}
+
+}  // namespace shipsim::hull
