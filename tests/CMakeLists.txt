@@ -23,6 +23,9 @@ target_link_libraries(hull_test PRIVATE shipsim_hull)
 # STL hulls: reading, repair, rejection, frames, round trips (hull_forces/stl_reader.cpp, mesh_hull.cpp).
 shipsim_unit_test(mesh_hull_test unit/stl_reader_test.cpp)
 target_link_libraries(mesh_hull_test PRIVATE shipsim_hull)
+shipsim_unit_test(mesh_ship_test unit/mesh_ship_test.cpp)
+target_link_libraries(mesh_ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(mesh_ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
 
 shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
   support/allocation_counter.cpp

@@ -107,6 +107,8 @@ int main(int argc, char** argv) {
       ("write-stl", po::value<std::string>(),
        "write the hull surface the simulation integrates over as ASCII STL (x forward of the "
        "aft end, y to port, z up from the baseline; full double precision) to FILE")
+      ("write-stl-binary", po::value<std::string>(),
+       "the same as binary STL (float32 coordinates, 50 bytes a facet) to FILE")
       ("json", "print JSON");
   const std::string purpose =
       "Hydrostatic particulars and the GZ curve (constant displacement, free sinkage) of a hull,\n"
@@ -264,14 +266,16 @@ int main(int argc, char** argv) {
       hi = hi.cwiseMax(hv);
     }
     const double mesh_volume = mesh.enclosed_volume();
-    if (vm.count("write-stl")) {
+    for (const char* opt : {"write-stl", "write-stl-binary"}) {
+      if (!vm.count(opt)) continue;
       std::vector<Eigen::Vector3d> sv;
       std::vector<std::array<int, 3>> st;
       hull::hull_surface(g, sv, st);
-      const std::string file = vm["write-stl"].as<std::string>();
+      const std::string file = vm[opt].as<std::string>();
       std::ofstream out(file, std::ios::binary);
-      out << hull::write_stl_ascii(sv, st, g.name);
-      if (!out) throw ConfigError("--write-stl " + file + ": cannot write the file");
+      out << (std::string(opt) == "write-stl" ? hull::write_stl_ascii(sv, st, g.name)
+                                              : hull::write_stl_binary(sv, st, g.name));
+      if (!out) throw ConfigError("--" + std::string(opt) + " " + file + ": cannot write the file");
     }
     const std::string condition = !wave ? "calm" : wave->crest ? "crest" : "trough";
     if (vm.count("json")) {
