@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,7 +46,13 @@ HullGeometry geometry_from(const Config& c) {
                              static_cast<int>(c.integer("ship.stations")),
                              static_cast<int>(c.integer("ship.points_per_side")), &frame);
   if (g.surface) {
-    for (const auto& w : g.surface->warnings) std::cerr << "warning: " << w << "\n";
+    // Once per file and process (a tool may build many ships from one scenario, in threads).
+    static std::mutex mutex;
+    static std::set<std::string> warned;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (warned.insert(g.source).second) {
+      for (const auto& w : g.surface->warnings) std::cerr << "warning: " << w << "\n";
+    }
   } else {
     for (const char* k : {"ship.mesh_x", "ship.mesh_z", "ship.mesh_scale", "ship.cog_mesh_m"}) {
       if (given(c, k)) c.fail(k, "applies to an STL hull only; ship.hull is " + g.source);

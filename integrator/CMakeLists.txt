@@ -23,6 +23,12 @@ target_include_directories(shipsim-run PRIVATE node)
 target_link_libraries(shipsim-run PRIVATE shipsim_integrator shipsim_hull shipsim_wave
   shipsim_autopilot shipsim_lcm shipsim_logger shipsim_warnings)
 
+# Response amplitude operators from regular-wave runs of a scenario's ship, in process (docs: --help).
+add_executable(shipsim-rao rao/main.cpp)
+target_include_directories(shipsim-rao PRIVATE run node)
+target_link_libraries(shipsim-rao PRIVATE shipsim_integrator shipsim_hull shipsim_wave
+  shipsim_autopilot shipsim_lcm shipsim_warnings Threads::Threads)
+
 # Integrates one standard test problem with one method and prints the end state and statistics.
 add_executable(shipsim-ode tools/ode_main.cpp)
 target_link_libraries(shipsim-ode PRIVATE shipsim_integrator shipsim_warnings)

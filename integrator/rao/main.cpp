@@ -1,0 +1,368 @@
+// shipsim-rao: response amplitude operators from regular-wave simulations of a scenario's ship, in
+// process and in parallel over the cores. For each period and height the ship (rudder amidships, no
+// autopilot: a free or soft-moored tank model) is started at rest, the wave ramped in over three
+// encounter periods, and the motion fitted by least squares to a + b t + A cos(omega_e t + phi) over
+// windows of ten encounter periods until two windows in a row agree to 1 % (the transient is gone):
+//   shipsim-rao --config FILE --periods A:B:N [--heights H1,H2] [--heading DEG] [--speed U]
+//     --out DIR [--json]
+// Writes DIR/rao.csv, DIR/rao.json and DIR/rao_<motion>.png (gnuplot).
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <Eigen/Dense>
+
+#include "inprocess.hpp"
+#include "shipsim/cli.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/json_writer.hpp"
+#include "shipsim/simulation.hpp"
+
+namespace {
+
+using namespace shipsim;
+
+const char* kMotion[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+struct Job {
+  double period = 0, height = 0;
+};
+
+struct Result {
+  Job job;
+  double omega_e = 0, wave_amplitude = 0, wave_number = 0;
+  double ramp_s = 0, window_start = 0, window_end = 0;
+  bool converged = false;
+  int windows = 0;
+  std::array<double, 6> amplitude{}, phase_deg{}, rao{};
+  std::string error;
+};
+
+std::vector<double> parse_list(const std::string& opt, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v)) {
+      throw ConfigError(opt + " " + text + ": expected positive numbers separated by commas");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw ConfigError(opt + " " + text + ": expected at least one value");
+  return out;
+}
+
+std::vector<double> parse_periods(const std::string& text) {
+  const std::string want = "--periods " + text + ": expected A:B:N (N periods from A to B s, A, B > 0, "
+                           "N from 1 to 1000)";
+  const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
+  if (a == std::string::npos || b == std::string::npos) throw ConfigError(want);
+  char* e1 = nullptr;
+  char* e2 = nullptr;
+  char* e3 = nullptr;
+  const std::string s1 = text.substr(0, a), s2 = text.substr(a + 1, b - a - 1), s3 = text.substr(b + 1);
+  const double lo = std::strtod(s1.c_str(), &e1), hi = std::strtod(s2.c_str(), &e2);
+  const long n = std::strtol(s3.c_str(), &e3, 10);
+  if (s1.empty() || s2.empty() || s3.empty() || *e1 || *e2 || *e3 || !(lo > 0) || !(hi > 0) ||
+      !std::isfinite(lo) || !std::isfinite(hi) || n < 1 || n > 1000 || (n == 1 && lo != hi)) {
+    throw ConfigError(want);
+  }
+  std::vector<double> out;
+  for (long i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
+  return out;
+}
+
+// Least squares of x(t) = c0 + c1 t + p cos(w t) + q sin(w t): amplitude and phase of the cosine.
+std::complex<double> fit(const std::vector<double>& t, const std::vector<double>& x, double w) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(t.size()), 4);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
+  const double tm = 0.5 * (t.front() + t.back());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    A(r, 0) = 1;
+    A(r, 1) = t[i] - tm;
+    A(r, 2) = std::cos(w * t[i]);
+    A(r, 3) = std::sin(w * t[i]);
+    b(r) = x[i];
+  }
+  const Eigen::Vector4d c = A.colPivHouseholderQr().solve(b);
+  // p cos + q sin = A cos(w t + phi): p = A cos phi, q = -A sin phi.
+  return {c(2), -c(3)};
+}
+
+Result run_one(const std::string& file, std::vector<std::string> sets, const Job& job) {
+  Result r;
+  r.job = job;
+  std::ostringstream h, p;
+  h.precision(17);
+  p.precision(17);
+  h << job.height;
+  p << job.period;
+  sets.push_back("wave.type=regular");
+  sets.push_back("wave.height_m=" + h.str());
+  sets.push_back("wave.period_s=" + p.str());
+  sets.push_back("wave.length_m=");
+  const Config probe = Config::load(file, sets);
+  const wave::WaveField probe_field = wave::from_config(probe);
+  const auto& comp = probe_field.components.at(0);
+  const double heading = deg2rad(probe.number("initial.heading_deg"));
+  const double U = probe.number("initial.speed_mps");
+  r.wave_number = comp.k;
+  r.wave_amplitude = comp.amplitude;
+  r.omega_e = std::abs(comp.omega - comp.k * U * std::cos(comp.direction - heading));
+  if (!(r.omega_e > 1e-6)) {
+    r.error = "encounter frequency zero (the ship rides with the wave)";
+    return r;
+  }
+  const double Te = 2 * kPi / r.omega_e;
+  r.ramp_s = 3 * Te;
+  std::ostringstream ramp;
+  ramp.precision(17);
+  ramp << r.ramp_s;
+  sets.push_back("wave.ramp_s=" + ramp.str());
+  const Config c = Config::load(file, sets);
+  hull::HullModel model(c);
+  const wave::WaveField field = wave::from_config(c);
+  model.set_wave_field(field);
+  const wave::Kinematics kin(field);
+  InProcessForces forces(model);
+  ShipDynamics dynamics(model.properties(), forces);
+  auto integ = ode::make_integrator("rk4");
+  const double dt = Te / 40;
+  const int sub = std::max(1, static_cast<int>(std::ceil(dt / std::min(c.number("integrator.h"), Te / 40))));
+  integ->set_fixed_step(dt / sub);
+  dynamics.set_rudder_command(0.0);
+  integ->initialize(dynamics, 0.0, initial_state(c, model.properties()));
+  const int per_window = 400;  // ten encounter periods of 40 samples
+  double t = 0;
+  std::size_t k = 0;
+  while (t < r.ramp_s - 1e-12) {
+    t = static_cast<double>(++k) * dt;
+    integ->advance_to(t);
+  }
+  std::array<std::complex<double>, 6> prev{};
+  // Motions below 0.1 % of the wave (amplitude or slope) count as none: their fit is noise.
+  const double floor_lin = 1e-3 * r.wave_amplitude, floor_ang = 1e-3 * r.wave_amplitude * comp.k;
+  for (int w = 0; w < 40; ++w) {
+    std::vector<double> ts, eta;
+    std::array<std::vector<double>, 6> xs;
+    const double start = t;
+    for (int i = 0; i < per_window; ++i) {
+      t = static_cast<double>(++k) * dt;
+      integ->advance_to(t);
+      const ode::Vec& y = integ->state();
+      if (!y.allFinite()) {
+        r.error = "the simulation blew up at t = " + std::to_string(t) + " s";
+        return r;
+      }
+      ts.push_back(t);
+      eta.push_back(kin.elevation(y(idx::x), y(idx::y), t));
+      for (int m = 0; m < 6; ++m) xs[static_cast<std::size_t>(m)].push_back(y(m));
+    }
+    const std::complex<double> zw = fit(ts, eta, r.omega_e);
+    std::array<std::complex<double>, 6> now{};
+    bool same = w > 0;
+    for (std::size_t m = 0; m < 6; ++m) {
+      now[m] = fit(ts, xs[m], r.omega_e);
+      const double fl = m < 3 ? floor_lin : floor_ang;
+      same = same && std::abs(std::abs(now[m]) - std::abs(prev[m])) <= 0.01 * std::abs(now[m]) + fl;
+      r.amplitude[m] = std::abs(now[m]);
+      r.phase_deg[m] = rad2deg(std::arg(now[m] / zw));
+      r.rao[m] = r.amplitude[m] / (m < 3 ? r.wave_amplitude : r.wave_amplitude * comp.k);
+    }
+    prev = now;
+    r.window_start = start;
+    r.window_end = t;
+    r.windows = w + 1;
+    if (same) {
+      r.converged = true;
+      break;
+    }
+  }
+  return r;
+}
+
+void plot(const std::filesystem::path& out, const std::vector<Result>& results,
+          const std::vector<double>& heights) {
+  for (int m = 0; m < 6; ++m) {
+    const auto dat = out / (std::string("rao_") + kMotion[m] + ".dat");
+    {
+      std::ofstream f(dat);
+      for (double hgt : heights) {
+        f << "# H = " << hgt << " m\n";
+        for (const auto& r : results) {
+          if (r.job.height == hgt && r.error.empty()) {
+            f << r.job.period << " " << r.rao[static_cast<std::size_t>(m)] << "\n";
+          }
+        }
+        f << "\n\n";
+      }
+    }
+    const auto gp = out / (std::string("rao_") + kMotion[m] + ".gp");
+    {
+      std::ofstream f(gp);
+      f << "set terminal pngcairo size 800,500\nset output '" << (out / (std::string("rao_") + kMotion[m] + ".png")).string()
+        << "'\nset xlabel 'wave period [s]'\nset ylabel '" << kMotion[m]
+        << (m < 3 ? " amplitude / wave amplitude [-]" : " amplitude / wave slope k a [-]")
+        << "'\nset grid\nset key top right\nplot ";
+      for (std::size_t i = 0; i < heights.size(); ++i) {
+        f << (i ? ", " : "") << "'" << dat.string() << "' index " << i
+          << " with linespoints title 'H = " << heights[i] << " m'";
+      }
+      f << "\n";
+    }
+    const std::string cmd = "gnuplot '" + gp.string() + "' 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "shipsim-rao: warning: gnuplot failed; " << gp.string() << " is kept\n";
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace po = boost::program_options;
+  const std::string prog = "shipsim-rao";
+  std::string periods_text, heights_text = "0.02", out_dir;
+  po::options_description own("shipsim-rao options");
+  own.add_options()
+      ("periods", po::value<std::string>(&periods_text), "A:B:N: N wave periods from A to B [s]")
+      ("heights", po::value<std::string>(&heights_text),
+       "wave heights H1,H2,... [m] (default 0.02): small ones give the linear RAO")
+      ("heading", po::value<double>(), "wave direction relative to the heading [deg]: 0 following, "
+       "90 beam, 180 head (default: the scenario's wave.relative_heading_deg)")
+      ("speed", po::value<double>(), "ship speed [m/s] (default: the scenario's initial.speed_mps)")
+      ("out", po::value<std::string>(&out_dir), "output directory (created)")
+      ("threads", po::value<int>(), "worker threads (default: the cores)")
+      ("json", "print the results as JSON on stdout too");
+  const std::string purpose =
+      "Motions in regular waves of the scenario's ship (in process, parallel over the cores): the\n"
+      "steady amplitude of surge, sway, heave (per wave amplitude) and roll, pitch, yaw (per wave\n"
+      "slope k a), and their phase against the wave elevation at G, per period and height.\n"
+      "The rudder is held amidships (no autopilot). Water density 1025 kg/m^3, g = 9.80665 m/s^2.\n"
+      "Example: shipsim-rao --config scenarios/modified_wigley_stl.ini --periods 0.8:1.6:9 "
+      "--heights 0.01,0.04 --out out/rao";
+  auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
+  const auto& vm = cl.vm;
+  return guarded_main(prog, [&]() -> int {
+    if (cl.config_file.empty()) throw ConfigError("--config is required: the scenario of the ship");
+    if (periods_text.empty()) throw ConfigError("--periods is required: A:B:N [s]");
+    if (out_dir.empty()) throw ConfigError("--out is required: the output directory");
+    const std::vector<double> periods = parse_periods(periods_text);
+    const std::vector<double> heights = parse_list("--heights", heights_text);
+    std::vector<std::string> sets = cl.overrides;
+    if (vm.count("heading")) {
+      const double h = vm["heading"].as<double>();
+      if (!std::isfinite(h) || std::abs(h) > 360) throw ConfigError("--heading: expected -360..360 [deg]");
+      sets.push_back("wave.relative_heading_deg=" + std::to_string(h));
+    }
+    if (vm.count("speed")) {
+      const double u = vm["speed"].as<double>();
+      if (!(u >= 0) || !std::isfinite(u)) throw ConfigError("--speed: expected a speed >= 0 [m/s]");
+      sets.push_back("initial.speed_mps=" + std::to_string(u));
+    }
+    // Validate everything before any work: the scenario, and the ship it builds.
+    { hull::HullModel check(Config::load(cl.config_file, sets)); }
+    if (cl.check_only) return 0;
+    std::vector<Job> jobs;
+    for (double h : heights) {
+      for (double p : periods) jobs.push_back({p, h});
+    }
+    std::vector<Result> results(jobs.size());
+    std::atomic<std::size_t> next{0};
+    int nthreads = vm.count("threads") ? vm["threads"].as<int>()
+                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    nthreads = std::clamp(nthreads, 1, static_cast<int>(jobs.size()));
+    std::vector<std::thread> pool;
+    for (int i = 0; i < nthreads; ++i) {
+      pool.emplace_back([&] {
+        for (std::size_t j = next++; j < jobs.size(); j = next++) {
+          try {
+            results[j] = run_one(cl.config_file, sets, jobs[j]);
+          } catch (const std::exception& e) {
+            results[j].job = jobs[j];
+            results[j].error = e.what();
+          }
+        }
+      });
+    }
+    for (auto& t : pool) t.join();
+
+    const std::filesystem::path out(out_dir);
+    std::filesystem::create_directories(out);
+    {
+      std::ofstream csv(out / "rao.csv");
+      csv << "period_s,height_m,omega_e_radps,motion,amplitude,rao,phase_deg,ramp_s,"
+             "window_start_s,window_end_s,converged,error\n";
+      for (const auto& r : results) {
+        for (int m = 0; m < 6; ++m) {
+          const auto u = static_cast<std::size_t>(m);
+          csv << r.job.period << "," << r.job.height << "," << r.omega_e << "," << kMotion[m] << ","
+              << r.amplitude[u] << "," << r.rao[u] << "," << r.phase_deg[u] << "," << r.ramp_s << ","
+              << r.window_start << "," << r.window_end << "," << (r.converged ? 1 : 0) << ","
+              << r.error << "\n";
+        }
+      }
+    }
+    std::ostringstream js;
+    {
+      JsonWriter j(js);
+      j.begin_object();
+      j.key("scenario").value(cl.config_file);
+      j.key("note").value("translations per wave amplitude, rotations per wave slope k a; phase of "
+                          "the motion against the wave elevation at G [deg]; rudder amidships");
+      j.key("results").begin_array();
+      for (const auto& r : results) {
+        j.begin_object();
+        j.key("period_s").value(r.job.period);
+        j.key("height_m").value(r.job.height);
+        j.key("omega_e_radps").value(r.omega_e);
+        j.key("ramp_s").value(r.ramp_s);
+        j.key("window_start_s").value(r.window_start);
+        j.key("window_end_s").value(r.window_end);
+        j.key("converged").value(r.converged);
+        if (!r.error.empty()) j.key("error").value(r.error);
+        for (int m = 0; m < 6; ++m) {
+          const auto u = static_cast<std::size_t>(m);
+          j.key(kMotion[m]).begin_object();
+          j.key("amplitude").value(r.amplitude[u]);
+          j.key("rao").value(r.rao[u]);
+          j.key("phase_deg").value(r.phase_deg[u]);
+          j.end_object();
+        }
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+    }
+    std::ofstream(out / "rao.json") << js.str() << "\n";
+    plot(out, results, heights);
+    if (vm.count("json")) {
+      std::cout << js.str() << "\n";
+    } else {
+      std::printf("%8s %8s %7s %7s %9s %9s %9s %9s %9s %9s %s\n", "T_s", "H_m", "ramp_s", "window",
+                  "surge", "sway", "heave", "roll", "pitch", "yaw", "(RAO)");
+      for (const auto& r : results) {
+        std::printf("%8.4g %8.4g %7.3g %3.0f-%-4.0f", r.job.period, r.job.height, r.ramp_s,
+                    r.window_start, r.window_end);
+        for (double v : r.rao) std::printf(" %9.4g", v);
+        std::printf("%s%s\n", r.converged ? "" : "  (not converged)", r.error.empty() ? "" : ("  " + r.error).c_str());
+      }
+      std::printf("written: %s/rao.csv, rao.json, rao_<motion>.png\n", out.string().c_str());
+    }
+    int failed = 0;
+    for (const auto& r : results) failed += !r.error.empty();
+    return failed ? 1 : 0;
+  });
+}
