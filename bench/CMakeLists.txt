@@ -11,3 +11,7 @@ target_compile_definitions(shipsim-force-bench PRIVATE SHIPSIM_SOURCE_DIR="${PRO
 # (bench/work_precision.sh writes docs/results/work_precision.md).
 add_executable(shipsim-work-precision work_precision.cpp)
 target_link_libraries(shipsim-work-precision PRIVATE shipsim_integrator shipsim_hull shipsim_warnings)
+
+# Pressure integration cost of an STL hull against its facet count (bench/mesh_force_bench.sh).
+add_executable(shipsim-mesh-force-bench mesh_force_bench.cpp)
+target_link_libraries(shipsim-mesh-force-bench PRIVATE shipsim_hull shipsim_warnings)
