@@ -105,10 +105,28 @@ HullGeometry wigley_hull(const std::string& spec, bool modified, int stations, i
     };
     Section s;
     s.x = x;
+    // The chords between offsets miss the area between them and the curve: for the parabolic
+    // Wigley, h^3/6 of (1 - zeta^2) per interval of length h (f'' = -2). Moving the interior
+    // offsets out by the same fraction delta of the local breadth gives every section its exact
+    // area (keel and waterline offsets kept, so the waterplane is the curve's). Without it the
+    // displacement was 0.35 % low at 41 stations and 16 points (issue 11).
+    std::vector<double> zeta(static_cast<std::size_t>(nbelow) + 1);
     for (int i = 0; i <= nbelow; ++i) {
       // Cosine spacing clusters points near the keel and the waterline, where curvature is high.
-      const double zeta = 0.5 * (1 + std::cos(kPi * i / nbelow));
-      s.points.push_back({half(zeta), T * (1 - zeta)});
+      zeta[static_cast<std::size_t>(i)] = 0.5 * (1 + std::cos(kPi * i / nbelow));
+    }
+    double missing = 0, weight = 0;
+    for (std::size_t i = 1; i < zeta.size(); ++i) {
+      const double h = zeta[i - 1] - zeta[i];
+      missing += h * h * h / 6;
+      if (i + 1 < zeta.size()) weight += 0.5 * (zeta[i - 1] - zeta[i + 1]);
+    }
+    const double delta = modified ? 0.0 : missing / weight;
+    for (int i = 0; i <= nbelow; ++i) {
+      const double z = zeta[static_cast<std::size_t>(i)];
+      const bool interior = i > 0 && i < nbelow;
+      const double factor = interior ? 1 + delta / std::max(1 - z * z, 1e-300) : 1.0;
+      s.points.push_back({half(z) * factor, T * (1 - z)});
     }
     for (int i = 1; i <= nabove; ++i) {
       s.points.push_back({half(0), T + (g.depth - T) * i / nabove});

@@ -185,7 +185,12 @@ TEST(MeshHull, BuiltInHullsWrittenAsStlReadBackToTheSameShip) {
     const HullGeometry m = load_hull(file, ".", 41, 16);
     ASSERT_TRUE(m.surface);
     EXPECT_NEAR(m.lpp, g.lpp, 1e-12);
-    EXPECT_NEAR(m.beam, g.beam, 1e-12);
+    // The mesh's beam is its bounding box: the Wigley's offsets just below the waterline stand
+    // 0.16 % proud of B/2 (they carry the area the chords miss), the box's are B/2.
+    double half = 0;
+    for (const auto& p : s.v) half = std::max(half, std::abs(p.y()));
+    EXPECT_NEAR(m.beam, 2 * half, 1e-12);
+    EXPECT_NEAR(m.beam / g.beam, 1.0, 2e-3);
     EXPECT_NEAR(m.depth, g.depth, 1e-12);
     LoadingCondition lc;
     lc.draft = c.draft;
@@ -235,4 +240,18 @@ TEST(MeshHull, FrameKeysXAftZDownMillimetresGiveTheSameShip) {
   double maxy = 0;
   for (const auto& p : b.sections[20].points) maxy = std::max(maxy, p.y);
   EXPECT_NEAR(maxy, 0.15, 1e-9);
+}
+
+TEST(BuiltInWigley, DisplacementWithinOnePerMilleAtTheDefaultResolution) {
+  // 4LBT/9 = 0.075 m^3 for L 3, B 0.3, T 0.1875 (ship_physics.md 2.1). At 41 stations and 16
+  // points the chords alone gave 0.35 % low (GM 0.5 % high); the interior offsets now carry the
+  // sections' exact area and what is left is the trapezoid along x, -h^2/4 = -0.0625 %.
+  const double L = 3, B = 0.3, T = 0.1875, KG = 0.13;
+  const Particulars p = particulars(load_hull(kWigley, ".", 41, 16), T, KG);
+  EXPECT_NEAR(p.displacement_m3 / (4 * L * B * T / 9), 1.0, 1e-3);
+  EXPECT_NEAR(p.kb_m / (5 * T / 8), 1.0, 1e-4);
+  EXPECT_NEAR(p.waterplane_area_m2 / (2 * L * B / 3), 1.0, 1e-3);
+  // GM = KB + BM - KG: BM from the faceted waterline, 0.08 % low; measured -0.12 % on GM.
+  const double GM = 5 * T / 8 + 3 * B * B / (35 * T) - KG;
+  EXPECT_NEAR(p.gm_m / GM, 1.0, 1.5e-3);
 }
