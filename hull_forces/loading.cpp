@@ -54,8 +54,13 @@ HullGeometry geometry_from(const Config& c) {
       for (const auto& w : g.surface->warnings) std::cerr << "warning: " << w << "\n";
     }
   } else {
+    // A frame other than the default, or G in mesh coordinates, means the user expects a mesh.
+    const bool framed = c.str("ship.mesh_x") != "forward" || c.str("ship.mesh_z") != "up" ||
+                        c.number("ship.mesh_scale") != 1.0;
     for (const char* k : {"ship.mesh_x", "ship.mesh_z", "ship.mesh_scale", "ship.cog_mesh_m"}) {
-      if (given(c, k)) c.fail(k, "applies to an STL hull only; ship.hull is " + g.source);
+      if (given(c, k) && (framed || std::string(k) == "ship.cog_mesh_m")) {
+        c.fail(k, "applies to an STL hull only; ship.hull is " + g.source);
+      }
     }
   }
   return g;

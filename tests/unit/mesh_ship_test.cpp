@@ -4,6 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "shipsim/mesh_hull.hpp"
+#include "shipsim/stl_reader.hpp"
 
 #include "inprocess.hpp"
 #include "shipsim/config.hpp"
@@ -148,4 +153,53 @@ TEST(MeshShip, BothFormsOfOneThingAreAnError) {
       EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(MeshShip, ABoxWrittenAsStlMovesAsTheBuiltInBoxInARegularWave) {
+  // The same loading and the user's coefficients (so strip theory, whose sections the STL hull
+  // cuts from its mesh with other points than the built-in's, is not compared). They can differ
+  // by the summation order of the pressure integral (welded, renumbered vertices; the general-mesh
+  // path instead of the ring layout), the zero-area facets the reader drops, and the rudder: the
+  // mesh hull's has no position from a hull file (at zero speed it sees only the sway velocity).
+  // Diffraction is off: with it the roll differs by up to 5 % (its sectional inputs from the cut
+  // sections differ from the built-in's; left open, see the issue report). Measured without it:
+  // 2e-4 of the largest translation, 1.4e-3 of the largest angle (the rudder's height).
+  const std::string stl = ::testing::TempDir() + "/box_motion.stl";
+  {
+    std::vector<Eigen::Vector3d> v;
+    std::vector<std::array<int, 3>> t;
+    hull::hull_surface(hull::load_hull("box:L=40,B=8,D=4", ".", 41, 16), v, t);
+    std::ofstream(stl, std::ios::binary) << hull::write_stl_ascii(v, t, "box");
+  }
+  auto sets = [&](const std::string& hull_spec) {
+    return std::vector<std::string>{
+        "ship.hull=" + hull_spec, "ship.mass_kg=", "ship.cog_mesh_m=", "ship.radii_of_gyration_m=",
+        "ship.draft_m=2", "ship.kg_m=2.5", "ship.kxx_over_b=0.4", "ship.kyy_over_l=0.25",
+        "ship.kzz_over_l=0.25", "wave.height_m=1", "wave.period_s=8", "wave.ramp_s=8",
+        "ship.added_mass=1e4,2e5,3e5,2e6,5e7,5e7",
+        "ship.damping_linear=1e3,5e4,2e5,1e6,2e7,2e7", "ship.damping_quadratic=0,0,0,5e5,0,0",
+        "rudder.area_m2=0.8", "rudder.span_m=1.6", "forces.diffraction=off"};
+  };
+  Ship a(sets("box:L=40,B=8,D=4")), b(sets(stl));
+  ASSERT_NEAR(a.model.properties().mass, b.model.properties().mass, 1e-9 * a.model.properties().mass);
+  std::vector<ode::Vec> ya;
+  a.run(20.0, 0.05, 0.5, [&](double, const ode::Vec& y) { ya.push_back(y); });
+  std::size_t k = 0;
+  double worst_lin = 0, worst_ang = 0, scale_lin = 0, scale_ang = 0;
+  b.run(20.0, 0.05, 0.5, [&](double, const ode::Vec& y) {
+    const ode::Vec& r = ya[k++];
+    for (int i : {idx::x, idx::y, idx::z}) {
+      worst_lin = std::max(worst_lin, std::abs(y(i) - r(i)));
+      scale_lin = std::max(scale_lin, std::abs(r(i) - ya.front()(i)));
+    }
+    for (int i : {idx::phi, idx::theta, idx::psi}) {
+      worst_ang = std::max(worst_ang, std::abs(y(i) - r(i)));
+      scale_ang = std::max(scale_ang, std::abs(r(i)));
+    }
+  });
+  std::printf("motion: worst %.3g m of %.3g m, %.3g rad of %.3g rad\n", worst_lin, scale_lin,
+              worst_ang, scale_ang);
+  EXPECT_GT(scale_ang, 1e-3);  // it moved
+  EXPECT_LT(worst_lin, 5e-4 * scale_lin);
+  EXPECT_LT(worst_ang, 3e-3 * scale_ang);
 }
