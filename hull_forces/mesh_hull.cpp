@@ -117,8 +117,9 @@ HullGeometry mesh_hull(const std::string& bytes, const std::string& origin, cons
   g.rudder = {};  // no rudder, no bilge keels unless the scenario sets them
   const double L = g.lpp;
   for (int k = 0; k < stations; ++k) {
-    // The end stations sit just inside the mesh, where the cut is still a curve.
-    const double xs = std::clamp(L * k / (stations - 1), 1e-4 * L, L - 1e-4 * L);
+    // Evenly spaced (the diffraction's station table needs it), the end stations just inside the
+    // mesh, where the cut is still a curve.
+    const double xs = L * (1e-4 + (1 - 2e-4) * k / (stations - 1));
     g.sections.push_back(cut(hv, stl.triangles, xs, pps, g.depth));
   }
   // Body axes (x, y, -z) like build_mesh. The file's frame is proper (determinant +1 composed

@@ -161,9 +161,10 @@ TEST(MeshShip, ABoxWrittenAsStlMovesAsTheBuiltInBoxInARegularWave) {
   // by the summation order of the pressure integral (welded, renumbered vertices; the general-mesh
   // path instead of the ring layout), the zero-area facets the reader drops, and the rudder: the
   // mesh hull's has no position from a hull file (at zero speed it sees only the sway velocity).
-  // Diffraction is off: with it the roll differs by up to 5 % (its sectional inputs from the cut
-  // sections differ from the built-in's; left open, see the issue report). Measured without it:
-  // 2e-4 of the largest translation, 1.4e-3 of the largest angle (the rudder's height).
+  // Measured: 4.7e-4 of the largest translation and 1.5 % of the largest angle (roll is small
+  // here: the diffraction moment nearly cancels the Froude-Krylov one). With the two rudders at
+  // one height (checked by moving the mesh hull's) it drops to 5e-5 and 2e-3: the rest is the
+  // cut sections' end stations, 1e-4 L inside the mesh, in the diffraction's station table.
   const std::string stl = ::testing::TempDir() + "/box_motion.stl";
   {
     std::vector<Eigen::Vector3d> v;
@@ -178,7 +179,7 @@ TEST(MeshShip, ABoxWrittenAsStlMovesAsTheBuiltInBoxInARegularWave) {
         "ship.kzz_over_l=0.25", "wave.height_m=1", "wave.period_s=8", "wave.ramp_s=8",
         "ship.added_mass=1e4,2e5,3e5,2e6,5e7,5e7",
         "ship.damping_linear=1e3,5e4,2e5,1e6,2e7,2e7", "ship.damping_quadratic=0,0,0,5e5,0,0",
-        "rudder.area_m2=0.8", "rudder.span_m=1.6", "forces.diffraction=off"};
+        "rudder.area_m2=0.8", "rudder.span_m=1.6"};
   };
   Ship a(sets("box:L=40,B=8,D=4")), b(sets(stl));
   ASSERT_NEAR(a.model.properties().mass, b.model.properties().mass, 1e-9 * a.model.properties().mass);
@@ -200,6 +201,6 @@ TEST(MeshShip, ABoxWrittenAsStlMovesAsTheBuiltInBoxInARegularWave) {
   std::printf("motion: worst %.3g m of %.3g m, %.3g rad of %.3g rad\n", worst_lin, scale_lin,
               worst_ang, scale_ang);
   EXPECT_GT(scale_ang, 1e-3);  // it moved
-  EXPECT_LT(worst_lin, 5e-4 * scale_lin);
-  EXPECT_LT(worst_ang, 3e-3 * scale_ang);
+  EXPECT_LT(worst_lin, 1e-3 * scale_lin);
+  EXPECT_LT(worst_ang, 2e-2 * scale_ang);
 }
