@@ -111,6 +111,11 @@ target_link_libraries(hydrostatics_tool_test PRIVATE shipsim_common)
 target_compile_definitions(hydrostatics_tool_test PRIVATE
   SHIPSIM_HYDROSTATICS_TOOL="$<TARGET_FILE:shipsim-hydrostatics>")
 add_dependencies(hydrostatics_tool_test shipsim-hydrostatics)
+shipsim_unit_test(hydrostatics_stl_tool_test unit/hydrostatics_stl_tool_test.cpp)
+target_link_libraries(hydrostatics_stl_tool_test PRIVATE shipsim_common)
+target_compile_definitions(hydrostatics_stl_tool_test PRIVATE
+  SHIPSIM_HYDROSTATICS_TOOL="$<TARGET_FILE:shipsim-hydrostatics>" SHIPSIM_RAO_TOOL="$<TARGET_FILE:shipsim-rao>")
+add_dependencies(hydrostatics_stl_tool_test shipsim-hydrostatics shipsim-rao)
 # The force benchmark runs (docs/results/forces.md comes from bench/force_bench.sh).
 add_test(NAME force_bench_runs COMMAND shipsim-force-bench --stations 11 --components 1,3
   --repeats 1 --rep-ms 1 --json)

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
       "(ship.hull, ship.mass_kg or ship.draft_m, ship.cog_mesh_m or ship.kg_m/lcg_m, ship.mesh_*);\n"
       "--hull/--draft/--displacement/--kg override it. Water density 1025 kg/m^3, g = 9.80665 m/s^2 (the project's).\n"
       "Prints the IMO 2008 IS Code general criteria (Part A 2.2) with value, limit and pass/fail.\n"
-      "Example: shipsim-hydrostatics --config scenarios/wigley_stl.ini --free-trim --json";
+      "Example: shipsim-hydrostatics --config scenarios/modified_wigley_stl.ini --free-trim --json";
   auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
