@@ -168,7 +168,10 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
       }
       ts.push_back(t);
       eta.push_back(kin.elevation(y(idx::x), y(idx::y), t));
-      for (int m = 0; m < 6; ++m) xs[static_cast<std::size_t>(m)].push_back(y(m));
+      // Heave reported positive up (as a tank's wave and motion probes), the rest in the
+      // simulator's axes (x forward, y starboard; roll starboard down, pitch bow up, yaw to
+      // starboard): a ship riding a long wave has heave in phase with it.
+      for (int m = 0; m < 6; ++m) xs[static_cast<std::size_t>(m)].push_back(m == 2 ? -y(m) : y(m));
     }
     const std::complex<double> zw = fit(ts, eta, r.omega_e);
     std::array<std::complex<double>, 6> now{};
@@ -321,7 +324,8 @@ int main(int argc, char** argv) {
       j.begin_object();
       j.key("scenario").value(cl.config_file);
       j.key("note").value("translations per wave amplitude, rotations per wave slope k a; phase of "
-                          "the motion against the wave elevation at G [deg]; rudder amidships");
+                          "the motion against the wave elevation at G [deg]; heave positive up, "
+                          "surge, sway, roll, pitch, yaw in the simulator's axes; rudder amidships");
       j.key("results").begin_array();
       for (const auto& r : results) {
         j.begin_object();

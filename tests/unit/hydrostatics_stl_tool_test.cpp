@@ -93,6 +93,12 @@ TEST(Rao, LongBeamWavesAreFollowed) {
     return number(r.out.substr(at), "rao");
   };
   EXPECT_NEAR(rao("heave"), 1.0, 0.15);
+  // Heave (positive up) in phase with the elevation at G; roll a quarter period after it (it
+  // follows the slope; measured 89 deg).
+  const size_t h = r.out.find("\"heave\":{");
+  EXPECT_NEAR(number(r.out.substr(h), "phase_deg"), 0.0, 15.0);
+  const size_t ro = r.out.find("\"roll\":{");
+  EXPECT_NEAR(std::abs(number(r.out.substr(ro), "phase_deg")), 90.0, 15.0);
   EXPECT_NEAR(rao("roll"), 1.0, 0.15);
   EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos) << r.out;
   EXPECT_TRUE(std::ifstream(out + "/rao.csv").good());
