@@ -63,6 +63,7 @@ HullModel::HullModel(const Config& c)
   props_.rudder_max_rate = deg2rad(c.number("rudder.max_rate_degps"));
   props_.num_sections = hydro_->mesh().num_sections;
   props_.num_panels = static_cast<int>(hydro_->mesh().triangles.size());
+  describe_mesh(*hydro_, props_);
 
   // Linear damping as fractions of critical, from the restoring coefficients at equilibrium.
   const double g0 = wave::kGravity;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -129,6 +130,20 @@ LoadingCondition loading_from(const Config& c, const HullGeometry& g) {
 std::unique_ptr<Hydrostatics> hydrostatics_from(const Config& c) {
   const HullGeometry g = geometry_from(c);
   return std::make_unique<Hydrostatics>(g, loading_from(c, g));
+}
+
+void describe_mesh(const Hydrostatics& h, HullProperties& props) {
+  const HullMesh& m = h.mesh();  // body axes about G
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const auto& v : m.vertices) {
+    const Eigen::Vector3d p(v.x() + h.cg().x(), v.y(), h.cg().z() - v.z());
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  props.mesh_volume = m.enclosed_volume();
+  props.mesh_min = lo;
+  props.mesh_max = hi;
+  props.mesh_facets_in_file = h.geometry().surface ? h.geometry().surface->facets_in_file : 0;
 }
 
 UserCoefficients coefficients_from(const Config& c) {

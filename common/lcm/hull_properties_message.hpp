@@ -33,6 +33,12 @@ inline hull_properties_t to_message(const HullProperties& p, std::int64_t seq) {
   m.rudder_max_rate_radps = p.rudder_max_rate;
   m.num_sections = p.num_sections;
   m.num_panels = p.num_panels;
+  m.mesh_volume_m3 = p.mesh_volume;
+  for (int i = 0; i < 3; ++i) {
+    m.mesh_bbox_min_m[i] = p.mesh_min(i);
+    m.mesh_bbox_max_m[i] = p.mesh_max(i);
+  }
+  m.mesh_facets_in_file = p.mesh_facets_in_file;
   return m;
 }
 
@@ -59,6 +65,12 @@ inline bool from_message(const hull_properties_t& m, HullProperties& p) {
   q.rudder_max_rate = m.rudder_max_rate_radps;
   q.num_sections = m.num_sections;
   q.num_panels = m.num_panels;
+  q.mesh_volume = m.mesh_volume_m3;
+  for (int i = 0; i < 3; ++i) {
+    q.mesh_min(i) = m.mesh_bbox_min_m[i];
+    q.mesh_max(i) = m.mesh_bbox_max_m[i];
+  }
+  q.mesh_facets_in_file = m.mesh_facets_in_file;
   const bool ok = q.mass > 0 && q.inertia.allFinite() && q.added_mass.allFinite() &&
                   std::isfinite(q.equilibrium_z) && std::isfinite(q.equilibrium_theta) &&
                   q.rudder_time_constant > 0 && q.rudder_max_rate > 0 &&

@@ -25,6 +25,9 @@ struct HullProperties {
   double rudder_max_rate = 0.087;     // [rad/s]
   int num_sections = 0;
   int num_panels = 0;
+  double mesh_volume = 0;  // enclosed by the mesh [m^3]
+  Eigen::Vector3d mesh_min = Eigen::Vector3d::Zero(), mesh_max = Eigen::Vector3d::Zero();  // hull frame
+  int mesh_facets_in_file = 0;  // STL hulls
 
   // Rigid-body mass matrix about G (body axes, origin at G so no static-moment coupling).
   Matrix6 rigid_body_mass() const {

@@ -9,6 +9,7 @@
 
 #include "shipsim/config.hpp"
 #include "shipsim/hull_geometry.hpp"
+#include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/mesh_hull.hpp"
 #include "shipsim/ship_state.hpp"
@@ -20,6 +21,9 @@ HullGeometry geometry_from(const Config& c);
 LoadingCondition loading_from(const Config& c, const HullGeometry& g);
 // Both at once (the STL read once, its repair warnings printed once to stderr).
 std::unique_ptr<Hydrostatics> hydrostatics_from(const Config& c);
+
+// The mesh's enclosed volume, bounding box (hull frame) and facet count into `props`.
+void describe_mesh(const Hydrostatics& h, HullProperties& props);
 
 struct UserCoefficients {
   std::optional<Vector6> added_mass;  // diagonal about G [kg, kg m^2]

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "hull_properties_message.hpp"
 #include "shipsim/mesh_hull.hpp"
 #include "shipsim/stl_reader.hpp"
 
@@ -203,4 +204,24 @@ TEST(MeshShip, ABoxWrittenAsStlMovesAsTheBuiltInBoxInARegularWave) {
   EXPECT_GT(scale_ang, 1e-3);  // it moved
   EXPECT_LT(worst_lin, 1e-3 * scale_lin);
   EXPECT_LT(worst_ang, 2e-2 * scale_ang);
+}
+
+TEST(MeshShip, HullPropertiesCarryTheMeshVolumeBoxAndFacets) {
+  Ship ship({"wave.type=none"});
+  const HullProperties& p = ship.model.properties();
+  const hull::MeshSurface& s = *ship.model.hydrostatics().geometry().surface;
+  EXPECT_NEAR(p.mesh_volume / s.volume_m3, 1.0, 1e-12);  // the mesh as read, closed
+  EXPECT_NEAR(p.mesh_min.x(), 0.0, 1e-9);
+  EXPECT_NEAR(p.mesh_max.x(), 2.0, 1e-6);
+  EXPECT_NEAR(p.mesh_max.y(), 0.15, 1e-6);
+  EXPECT_NEAR(p.mesh_max.z(), 0.2, 1e-6);
+  EXPECT_EQ(p.mesh_facets_in_file, s.facets_in_file);
+  EXPECT_GT(p.mesh_facets_in_file, p.num_panels);  // zero-area facets dropped
+  // Over the wire and back.
+  HullProperties q;
+  ASSERT_TRUE(from_message(to_message(p, 1), q));
+  EXPECT_EQ(q.mesh_volume, p.mesh_volume);
+  EXPECT_EQ(q.mesh_min, p.mesh_min);
+  EXPECT_EQ(q.mesh_max, p.mesh_max);
+  EXPECT_EQ(q.mesh_facets_in_file, p.mesh_facets_in_file);
 }
