@@ -16,3 +16,6 @@ target_link_libraries(shipsim-work-precision PRIVATE shipsim_integrator shipsim_
 # (bench/campaign_bench.sh writes docs/results/campaign_scaling.md).
 add_executable(shipsim-campaign-model campaign_scaling_model.cpp)
 target_link_libraries(shipsim-campaign-model PRIVATE shipsim_warnings)
+# Pressure integration cost of an STL hull against its facet count (bench/mesh_force_bench.sh).
+add_executable(shipsim-mesh-force-bench mesh_force_bench.cpp)
+target_link_libraries(shipsim-mesh-force-bench PRIVATE shipsim_hull shipsim_warnings)

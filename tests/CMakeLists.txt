@@ -20,6 +20,13 @@ shipsim_unit_test(hull_test unit/hydrostatics_test.cpp unit/hull_file_test.cpp u
   unit/hull_diffraction_test.cpp unit/hull_roll_damping_test.cpp unit/hull_radiation_test.cpp)
 target_link_libraries(hull_test PRIVATE shipsim_hull)
 
+# STL hulls: reading, repair, rejection, frames, round trips (hull_forces/stl_reader.cpp, mesh_hull.cpp).
+shipsim_unit_test(mesh_hull_test unit/stl_reader_test.cpp)
+target_link_libraries(mesh_hull_test PRIVATE shipsim_hull)
+shipsim_unit_test(mesh_ship_test unit/mesh_ship_test.cpp)
+target_link_libraries(mesh_ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(mesh_ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
 shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
   support/allocation_counter.cpp
   unit/order_conditions_test.cpp unit/stiffness_test.cpp unit/auto_switching_test.cpp)
@@ -123,6 +130,11 @@ target_link_libraries(hydrostatics_tool_test PRIVATE shipsim_common)
 target_compile_definitions(hydrostatics_tool_test PRIVATE
   SHIPSIM_HYDROSTATICS_TOOL="$<TARGET_FILE:shipsim-hydrostatics>")
 add_dependencies(hydrostatics_tool_test shipsim-hydrostatics)
+shipsim_unit_test(hydrostatics_stl_tool_test unit/hydrostatics_stl_tool_test.cpp)
+target_link_libraries(hydrostatics_stl_tool_test PRIVATE shipsim_common)
+target_compile_definitions(hydrostatics_stl_tool_test PRIVATE
+  SHIPSIM_HYDROSTATICS_TOOL="$<TARGET_FILE:shipsim-hydrostatics>" SHIPSIM_RAO_TOOL="$<TARGET_FILE:shipsim-rao>")
+add_dependencies(hydrostatics_stl_tool_test shipsim-hydrostatics shipsim-rao)
 # The force benchmark runs (docs/results/forces.md comes from bench/force_bench.sh).
 add_test(NAME force_bench_runs COMMAND shipsim-force-bench --stations 11 --components 1,3
   --repeats 1 --rep-ms 1 --json)

@@ -12,6 +12,7 @@
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/linear_model.hpp"
+#include "shipsim/loading.hpp"
 #include "shipsim/manoeuvring.hpp"
 #include "shipsim/propeller.hpp"
 #include "shipsim/radiation_2d.hpp"
@@ -104,6 +105,8 @@ class HullModel {
   // (x_body, 0, z_body) relative to G, in body axes.
   Eigen::Vector3d water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
                                  double x_body, double z_body) const;
+  UserCoefficients user_;         // ship.added_mass, ship.damping_* (shipsim/loading.hpp)
+  bool manoeuvring_on_ = true;
 };
 
 }  // namespace shipsim::hull
