@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
   auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
-    if (cl.config_file.empty()) throw ConfigError("--config is required: the scenario of the ship");
+    if (cl.config_file.empty()) throw ConfigError("--scenario FILE (or --config FILE) is required: the scenario of the ship");
     if (periods_text.empty()) throw ConfigError("--periods is required: A:B:N [s]");
     if (out_dir.empty()) throw ConfigError("--out is required: the output directory");
     const std::vector<double> periods = parse_periods(periods_text);
