@@ -72,6 +72,8 @@ shipsim_net_test(hull_killed hull_killed.sh)
 shipsim_net_test(bad_input bad_input.sh)
 shipsim_net_test(follow follow.sh)
 shipsim_net_test(from_log from_log.sh)
+# A mesh hull (STL, the user's loading and coefficients) through the network, bit-identical to one process.
+shipsim_net_test(stl_launch stl_launch.sh)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
 # The browser view in headless chromium (skipped, exit 77, where chromium is not installed).
 shipsim_net_test(viewer_page viewer_page.sh)

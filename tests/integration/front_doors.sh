@@ -8,9 +8,6 @@
 RUN="$BIN/shipsim-run"
 LOG="$BIN/shipsim-log"
 S="$ROOT/scenarios"
-holds() {  # holds JQ-CONDITION FILE
-  jq -e "$1" "$2" > /dev/null
-}
 
 # 1. One option family.
 expect_error "run: a positional scenario that does not exist" "/does/not/exist.ini" "$RUN" /does/not/exist.ini --check

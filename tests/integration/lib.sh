@@ -30,6 +30,9 @@ check() {  # check DESCRIPTION COMMAND...: one assertion
     echo "FAILED: $what" >&2
   fi
 }
+holds() {  # holds JQ-CONDITION FILE: the JSON file satisfies the condition
+  jq -e "$1" "$2" > /dev/null
+}
 # A bad input: exit status 2, one line on stderr that names PATTERN.
 expect_error() {  # expect_error WHAT PATTERN COMMAND...
   local what=$1 pattern=$2

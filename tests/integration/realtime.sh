@@ -6,9 +6,6 @@ scenario_copy "$ROOT/scenarios/capsize.ini" "$TMP/capsize.ini"
 field() {  # field FILE JQ-PATH
   jq -r "$2" "$1"
 }
-holds() {  # holds JQ-CONDITION FILE
-  jq -e "$1" "$2" > /dev/null
-}
 
 # (a) 10 s of the capsize scenario at 10x real time: the integration takes at least ~1 s of wall
 # time (a lower bound holds on a loaded machine), the autopilot answers, t_end is reached.
