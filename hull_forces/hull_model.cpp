@@ -223,7 +223,8 @@ HullModel::HullModel(const Config& c)
   pressure_.integrate(calm, 0.0, pose, pf);
   resistance_factor_ = 0.5 * kRho * pf.wetted_area * c.number("ship.resistance_coefficient");
   // A mesh hull at rest has no resistance unless the scenario gives its coefficient; with the
-  // user's damping at zero speed nothing else damps (Clarke's terms act through hypot(u, v)).
+  // user's damping at zero speed nothing else damps (Clarke's terms act through hypot(u, v)),
+  // and the forward-speed (Munk) terms, which belong to the manoeuvring model, are off too.
   const bool at_rest = props_.service_speed == 0;
   if (at_rest && ((g.surface && !c.is_set("ship.resistance_coefficient")) || user_.damping)) {
     resistance_factor_ = 0;
@@ -347,7 +348,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
                       cross_flow_force(cross_flow_, nu_h(1), nu_h(5), kRho);
     b[kManoeuvring](3) = -lateral_force_z_ * b[kManoeuvring](1);  // K = y Z - z Y at H
   }
-  if (!linear_) {
+  if (!linear_ && manoeuvring_on_) {
     // Forward-speed added-mass (Munk) terms in surge, heave and pitch, the part of
     // -C_A(nu) nu (Fossen; capsize_physics.md 7) with no sway or yaw in it: Clarke's derivatives
     // already hold the sway-yaw part. Together they do no work: u X + w Z + q M = 0.
