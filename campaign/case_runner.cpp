@@ -22,6 +22,7 @@ namespace {
 
 // Follows the states of the run for the maxima and the first time the failure criterion is met
 // (each control instant, integrator.output_dt apart), forwarding to a log recorder if there is one.
+// It keeps the trajectory as the log's STATE messages carry it, for the mechanism analysis.
 class CaseRecorder final : public Recorder {
  public:
   CaseRecorder(const Failure& f, double course, Recorder* next)
@@ -31,12 +32,14 @@ class CaseRecorder final : public Recorder {
   }
   void state(const StateSample& s) override {
     if (next_) next_->state(s);
+    logs::add_state(track, to_message(s));
     const double roll = std::abs(rad2deg(s.y(idx::phi)));
     const double yaw = std::abs(rad2deg(std::remainder(s.y(idx::psi) - course_, 2 * kPi)));
     if (std::isfinite(roll) && roll > max_roll) max_roll = roll;
     if (std::isfinite(yaw) && yaw > max_yaw) max_yaw = yaw;
     const double v = failure_.kind == Failure::kRoll ? roll : yaw;
-    if (failure_.kind != Failure::kCapsize && !crossed && v > failure_.limit_deg) {
+    const bool limit = failure_.kind == Failure::kRoll || failure_.kind == Failure::kYawDeviation;
+    if (limit && !crossed && v > failure_.limit_deg) {
       crossed = true;
       crossing_time = s.t;
     }
@@ -49,6 +52,7 @@ class CaseRecorder final : public Recorder {
   }
   double max_roll = 0, max_yaw = 0, crossing_time = 0;
   bool crossed = false;
+  logs::Track track;
 
  private:
   Failure failure_;
@@ -122,6 +126,11 @@ void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResu
   r.max_abs_roll_deg = rec.max_roll;
   r.max_yaw_deviation_deg = rec.max_yaw;
   r.capsized = run.capsized;
+  // The same analysis, on the same states, sea and hull messages, as shipsim-log summary of the
+  // case's log: the verdicts agree (tests/integration/campaign.sh).
+  const logs::Manoeuvres mech = logs::analyse_run(rec.track, wave_msg, props_msg);
+  if (mech.surf_riding_t) r.surf_riding_time_s = *mech.surf_riding_t;
+  if (mech.broaching_t) r.broaching_time_s = *mech.broaching_t;
   if (run.exit_code != 0) {
     r.error = true;
     r.message = run.error;
@@ -130,6 +139,10 @@ void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResu
   if (p.failure.kind == Failure::kCapsize) {
     r.failed = run.capsized;
     if (r.failed) r.failure_time_s = run.capsize_time;
+  } else if (p.failure.kind == Failure::kSurfRiding || p.failure.kind == Failure::kBroaching) {
+    const auto& t = p.failure.kind == Failure::kSurfRiding ? mech.surf_riding_t : mech.broaching_t;
+    r.failed = t.has_value();
+    if (r.failed) r.failure_time_s = *t;
   } else {
     r.failed = rec.crossed;
     if (r.failed) r.failure_time_s = rec.crossing_time;
@@ -166,7 +179,8 @@ std::string csv_header(const Plan& p) {
   std::string h = "# shipsim-campaign cases; plan " + p.file.filename().string() + " fingerprint " +
                   p.fingerprint + "\ncase_id";
   for (const auto& a : p.axes) h += "," + a.key;
-  h += ",seed_index,seed,status,failed,failure_time_s,capsized,max_abs_roll_deg,"
+  h += ",seed_index,seed,status,failed,failure_time_s,capsized,surf_riding_time_s,broaching_time_s,"
+       "max_abs_roll_deg,"
        "max_yaw_deviation_deg,t_final_s,exposure_s,message,wall_s,cpu_s,checksum";
   return h;
 }
@@ -186,6 +200,7 @@ std::string csv_row(const Plan& p, const CaseResult& r) {
   for (const auto& v : conds.at(static_cast<std::size_t>(r.condition)).values) o << ',' << v;
   o << ',' << r.seed_index << ',' << r.seed << ',' << (r.error ? "error" : "ok") << ','
     << (r.failed ? 1 : 0) << ',' << num(r.failure_time_s) << ',' << (r.capsized ? 1 : 0) << ','
+    << num(r.surf_riding_time_s) << ',' << num(r.broaching_time_s) << ','
     << num(r.max_abs_roll_deg) << ',' << num(r.max_yaw_deviation_deg) << ',' << num(r.t_final_s)
     << ',' << num(r.exposure_s) << ',' << r.message << ',' << num(r.wall_s) << ',' << num(r.cpu_s);
   const std::string body = o.str();
@@ -203,7 +218,7 @@ std::optional<CaseResult> parse_csv_row(const Plan& p, const std::string& line) 
   while (std::getline(ss, item, ',')) f.push_back(item);
   if (!body.empty() && body.back() == ',') f.push_back("");
   const std::size_t na = p.axes.size();
-  if (f.size() != na + 14) return std::nullopt;
+  if (f.size() != na + 16) return std::nullopt;
   auto d = [](const std::string& s) {
     return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(s.c_str(), nullptr);
   };
@@ -217,13 +232,15 @@ std::optional<CaseResult> parse_csv_row(const Plan& p, const std::string& line) 
     r.failed = f[b + 3] == "1";
     r.failure_time_s = d(f[b + 4]);
     r.capsized = f[b + 5] == "1";
-    r.max_abs_roll_deg = d(f[b + 6]);
-    r.max_yaw_deviation_deg = d(f[b + 7]);
-    r.t_final_s = d(f[b + 8]);
-    r.exposure_s = d(f[b + 9]);
-    r.message = f[b + 10];
-    r.wall_s = d(f[b + 11]);
-    r.cpu_s = d(f[b + 12]);
+    r.surf_riding_time_s = d(f[b + 6]);
+    r.broaching_time_s = d(f[b + 7]);
+    r.max_abs_roll_deg = d(f[b + 8]);
+    r.max_yaw_deviation_deg = d(f[b + 9]);
+    r.t_final_s = d(f[b + 10]);
+    r.exposure_s = d(f[b + 11]);
+    r.message = f[b + 12];
+    r.wall_s = d(f[b + 13]);
+    r.cpu_s = d(f[b + 14]);
   } catch (const std::exception&) {
     return std::nullopt;
   }

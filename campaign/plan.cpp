@@ -172,12 +172,11 @@ Plan Plan::load(const fs::path& file, const fs::path& scenario) {
           p.failure.kind = kind == "roll_deg" ? Failure::kRoll : Failure::kYawDeviation;
           p.failure.limit_deg = lim;
         } else if (value == "broaching" || value == "surf_riding") {
-          throw ConfigError(where + ": failure = '" + value +
-                            "': the run summary has no " + value +
-                            " flag yet (allowed: capsize, roll_deg=DEG, yaw_deviation_deg=DEG)");
+          p.failure.kind = value == "broaching" ? Failure::kBroaching : Failure::kSurfRiding;
         } else {
           throw ConfigError(where + ": failure = '" + value +
-                            "': expected capsize, roll_deg=DEG or yaw_deviation_deg=DEG (0 < DEG < 180)");
+                            "': expected capsize, roll_deg=DEG, yaw_deviation_deg=DEG (0 < DEG < 180), "
+                            "broaching or surf_riding");
         }
       } else {
         throw ConfigError(where + ": unknown key '" + key +

@@ -200,6 +200,33 @@ void require_lcm_log(const std::string& path) {
   }
 }
 
+void add_state(Track& tr, const ship_state_t& st) {
+  tr.t.push_back(st.t_s);
+  tr.x.push_back(st.eta[0]);
+  tr.y.push_back(st.eta[1]);
+  tr.psi.push_back(st.eta[5]);
+  tr.u.push_back(st.nu[0]);
+  tr.v.push_back(st.nu[1]);
+  tr.rudder.push_back(st.rudder_rad);
+}
+
+Manoeuvres analyse_run(const Track& tr, const std::optional<wave_field_t>& wave,
+                       const std::optional<hull_properties_t>& hull) {
+  double omega = 0, k = 0, dir = 0, amp = 0;
+  if (wave) {
+    for (int i = 0; i < wave->num_components; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (wave->amplitude_m[u] > amp) {
+        amp = wave->amplitude_m[u];
+        omega = wave->omega_radps[u];
+        k = wave->wavenumber_radpm[u];
+        dir = wave->direction_rad[u];
+      }
+    }
+  }
+  return analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir, hull ? hull->rudder_max_angle_rad : 0.0);
+}
+
 Summary summarize(const std::string& path) {
   require_lcm_log(path);
   Summary s;
@@ -278,29 +305,8 @@ Summary summarize(const std::string& path) {
   s.seq_gaps = seqs.gaps();
   {
     Track tr;
-    for (const auto& [seq, st] : track) {
-      tr.t.push_back(st.t_s);
-      tr.x.push_back(st.eta[0]);
-      tr.y.push_back(st.eta[1]);
-      tr.psi.push_back(st.eta[5]);
-      tr.u.push_back(st.nu[0]);
-      tr.v.push_back(st.nu[1]);
-      tr.rudder.push_back(st.rudder_rad);
-    }
-    double omega = 0, k = 0, dir = 0, amp = 0;
-    if (wave) {
-      for (int i = 0; i < wave->num_components; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        if (wave->amplitude_m[u] > amp) {
-          amp = wave->amplitude_m[u];
-          omega = wave->omega_radps[u];
-          k = wave->wavenumber_radpm[u];
-          dir = wave->direction_rad[u];
-        }
-      }
-    }
-    s.manoeuvres = analyse(tr, hull ? hull->lpp_m : 0.0, omega, k, dir,
-                           hull ? hull->rudder_max_angle_rad : 0.0);
+    for (const auto& [seq, st] : track) add_state(tr, st);
+    s.manoeuvres = analyse_run(tr, wave, hull);
   }
   for (const auto& a : autopilots) s.autopilot += (s.autopilot.empty() ? "" : "; ") + a;
   for (const auto& [ch, n] : s.messages) s.seq_gaps.try_emplace(ch, 0);

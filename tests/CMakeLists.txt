@@ -152,7 +152,7 @@ set_tests_properties(lcm_spy PROPERTIES SKIP_RETURN_CODE 77)
 # Campaigns: plans, seeds, intervals, the crash-safe case store (campaign/); and the tool end to end
 # (with mpirun when MPI was found).
 shipsim_unit_test(campaign_test unit/campaign_test.cpp)
-target_link_libraries(campaign_test PRIVATE shipsim_campaign)
+target_link_libraries(campaign_test PRIVATE shipsim_campaign shipsim_logger)  # logger: summarize a case's log
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/campaign.sh)
 set_tests_properties(campaign PROPERTIES
   ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"

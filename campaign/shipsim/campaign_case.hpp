@@ -21,6 +21,9 @@ struct CaseResult {
   bool failed = false;      // the plan's failure criterion was met
   double failure_time_s = std::numeric_limits<double>::quiet_NaN();
   bool capsized = false;
+  // The run summary's mechanism times (shipsim-log summary's `mechanism`), NaN when not flagged.
+  double surf_riding_time_s = std::numeric_limits<double>::quiet_NaN();
+  double broaching_time_s = std::numeric_limits<double>::quiet_NaN();
   double max_abs_roll_deg = 0, max_yaw_deviation_deg = 0;
   double t_final_s = 0;
   double exposure_s = 0;    // simulated time at risk: up to the failure, else to the end

@@ -22,8 +22,9 @@ struct Axis {
 };
 
 struct Failure {
-  enum Kind { kCapsize, kRoll, kYawDeviation } kind = kCapsize;
+  enum Kind { kCapsize, kRoll, kYawDeviation, kSurfRiding, kBroaching } kind = kCapsize;
   double limit_deg = 0;  // kRoll: |roll| above it; kYawDeviation: |psi - course| above it
+  // kSurfRiding, kBroaching: the run summary's mechanism flags (logger/manoeuvres.cpp, analyse).
   std::string text;      // as written, "roll_deg=40"
 };
 

@@ -12,9 +12,11 @@
 #include <vector>
 
 #include <shipsim/event_t.hpp>
+#include <shipsim/hull_properties_t.hpp>
 #include <shipsim/rudder_cmd_t.hpp>
 #include <shipsim/run_info_t.hpp>
 #include <shipsim/ship_state_t.hpp>
+#include <shipsim/wave_field_t.hpp>
 #include <shipsim/solver_stats_t.hpp>
 
 #include "shipsim/compare.hpp"
@@ -97,6 +99,13 @@ struct Summary {
 // Throws ConfigError for a file that is not an LCM log (a non-empty file whose first bytes are
 // not an LCM event's sync word), std::runtime_error if it cannot be opened.
 Summary summarize(const std::string& path);
+// The capsize-mechanism and turning-circle analysis of a run, from its STATE messages in seq order
+// (add_state), its WAVE_FIELD (the dominant component: the largest amplitude) and its
+// HULL_PROPERTIES (Lpp, rudder limit). summarize uses it on a log; shipsim-campaign on a case's
+// states in process, so both give the same verdict on the same run.
+void add_state(Track& track, const ship_state_t& state);
+Manoeuvres analyse_run(const Track& track, const std::optional<wave_field_t>& wave,
+                       const std::optional<hull_properties_t>& hull);
 // "end", "capsize", "error", "stiffness", "info", "interrupted" (event_t.kind), else "unknown".
 std::string event_kind_name(int kind);
 // Checks that `path` starts like an LCM log (or is empty); throws ConfigError naming it otherwise.

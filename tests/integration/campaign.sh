@@ -2,7 +2,8 @@
 # line and exit 2; 1 and 2 ranks (mpirun when the tool was built with MPI, else 1 and 2 threads)
 # give the same cases and campaign.json; an interrupted campaign (stopped after 5 cases, a torn
 # last row, then killed with SIGKILL) completes on rerun without repeating a case; a condition
-# that blows up is recorded as errors and the campaign finishes; --case reruns one case alone.
+# that blows up is recorded as errors and the campaign finishes; --case reruns one case alone;
+# failure = broaching gives each case the verdict shipsim-log summary gives its --case log.
 # No LCM traffic here, so no network namespace.
 set -u
 ROOT=${SHIPSIM_ROOT:?}
@@ -148,6 +149,39 @@ if [ ${#MPIRUN[@]} -gt 0 ]; then
   check "campaign.sbatch outside Slurm: exit 0 ($(tail -1 "$TMP/sbatch.out"))" [ $? = 0 ]
   check "campaign.sbatch: nothing run twice" [ "$(tail -n +3 "$TMP/one/cases.csv" | wc -l)" = 16 ]
 fi
+
+# 7. failure = broaching (refused before the run summary had mechanism flags; now a feature): on
+# scenarios/capsize.ini, 6 m/s surf-rides from 7.1 s and broaches at 59.2 s; 3 m/s capsizes at
+# 45.7 s without broaching. 62 s each, 0.3 s of CPU. Each row's verdict and flag times are those
+# of shipsim-log summary --json on the case's own log (the same analysis on the same states).
+printf '[campaign]\nscenario = %s\nseeds = 1\nexposure_s = 62\nfailure = broaching\n[axes]\ninitial.speed_mps = 6, 3\n' \
+  "$ROOT/scenarios/capsize.ini" > "$TMP/broach.ini"
+"$CAMPAIGN" --plan "$TMP/broach.ini" --out "$TMP/broach" --threads 1 --no-plots --quiet > "$TMP/broach.out" 2>&1
+check "broaching plan: exit 0 ($(tail -1 "$TMP/broach.out"))" [ $? = 0 ]
+check "broaching plan: 1 failure of 2" grep -q '"complete":true,"failures":1,"errors":0' "$TMP/broach/campaign.json"
+for id in 0 1; do
+  "$CAMPAIGN" --plan "$TMP/broach.ini" --case $id --out "$TMP/broach$id" > "$TMP/broach$id.out" 2>&1
+  check "broaching --case $id: exit 0" [ $? = 0 ]
+  "$BIN/shipsim-log" summary --json "$TMP/broach$id/run.lcmlog" > "$TMP/broach$id.json" 2>&1
+  check "broaching --case $id: shipsim-log summary --json" [ $? = 0 ]
+  check "broaching case $id: the campaign's row is the --case row" \
+    [ "$(tail -1 "$TMP/broach$id.out" | awk -F, -v OFS=, '{NF -= 3; print}')" = "$(results "$TMP/broach" | sed -n "$((id + 1))p")" ]
+  # Columns: case_id, speed, seed_index, seed, status, failed, failure_time_s, capsized,
+  # surf_riding_time_s, broaching_time_s, ... The times must be equal to the last bit.
+  check "broaching case $id: verdict and times are the log summary's mechanism" python3 - "$TMP/broach$id.json" "$(tail -1 "$TMP/broach$id.out")" "$id" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))["mechanism"]
+f = sys.argv[2].split(",")
+t = lambda s: None if s == "" else float(s)
+want_broach = sys.argv[3] == "0"  # 6 m/s broaches at 59.2 s; 3 m/s capsizes without broaching
+ok = (m["broaching"] == want_broach and (f[5] == "1") == m["broaching"]
+      and t(f[6]) == m["broaching_time_s"] and t(f[9]) == m["broaching_time_s"]
+      and t(f[8]) == m["surf_riding_time_s"] and (f[7] == "1") == m["capsize"]
+      and (not want_broach or abs(m["broaching_time_s"] - 59.2) < 0.051))
+if not ok: print("mechanism", m, "row", f, file=sys.stderr)
+sys.exit(0 if ok else 1)
+PY
+done
 
 echo "campaign: $passed passed, $failed failed"
 [ "$failed" = 0 ]

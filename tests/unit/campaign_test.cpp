@@ -12,6 +12,7 @@
 #include "shipsim/campaign_plan.hpp"
 #include "shipsim/campaign_results.hpp"
 #include "shipsim/campaign_statistics.hpp"
+#include "shipsim/log_reader.hpp"
 
 using namespace shipsim;
 using namespace shipsim::campaign;
@@ -178,6 +179,37 @@ TEST(CampaignPlan, BadPlansNameTheFileTheKeyAndWhatIsAllowed) {
   fs::remove_all(d);
 }
 
+// failure = broaching / surf_riding (refused before the run summary had these flags; now a
+// feature): a case's verdict and time are those of shipsim-log summary on the case's own log,
+// the same analysis (logger/manoeuvres.cpp) on the same states. scenarios/capsize.ini surf-rides
+// from 7.1 s and broaches at 59.2 s; 62 s of it take 0.3 s.
+TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
+  const fs::path d = temp_dir("mechanism");
+  for (const std::string failure : {"broaching", "surf_riding"}) {
+    const fs::path p = d / "plan.ini";
+    std::ofstream(p) << "[campaign]\nscenario = " << SHIPSIM_SOURCE_DIR << "/scenarios/capsize.ini\n"
+                     << "seeds = 1\nexposure_s = 62\nfailure = " << failure << "\n";
+    const Plan plan = Plan::load(p);
+    EXPECT_EQ(plan.failure.kind, failure == "broaching" ? Failure::kBroaching : Failure::kSurfRiding);
+    const fs::path log_dir = d / failure;
+    const CaseResult r = run_case(plan, cases(plan).at(0), log_dir.string());
+    ASSERT_FALSE(r.error) << r.message;
+    const logs::Summary s = logs::summarize((log_dir / "run.lcmlog").string());
+    const auto& flag = failure == "broaching" ? s.manoeuvres.broaching_t : s.manoeuvres.surf_riding_t;
+    ASSERT_TRUE(flag);  // the scenario does both within 62 s
+    EXPECT_TRUE(r.failed);
+    EXPECT_EQ(r.failure_time_s, *flag);  // bit for bit
+    EXPECT_EQ(r.exposure_s, *flag);      // time at risk ends at the failure
+    ASSERT_TRUE(s.manoeuvres.surf_riding_t && s.manoeuvres.broaching_t);
+    EXPECT_EQ(r.surf_riding_time_s, *s.manoeuvres.surf_riding_t);
+    EXPECT_EQ(r.broaching_time_s, *s.manoeuvres.broaching_t);
+    EXPECT_NEAR(r.broaching_time_s, 59.2, 0.051);  // scenarios/capsize.ini's header
+    EXPECT_NEAR(r.surf_riding_time_s, 7.1, 0.051);
+    EXPECT_FALSE(r.capsized);  // capsizes at 68.1 s, after the exposure
+  }
+  fs::remove_all(d);
+}
+
 TEST(CampaignStore, RowsRoundTripTornLastRowIsCutDamagedRowIsAnError) {
   const fs::path d = temp_dir("store");
   const Plan plan = Plan::load(write_plan(d, "seeds = 2\nexposure_s = 10\n[axes]\nwave.hs_m = 1, 2\n"));
@@ -189,12 +221,15 @@ TEST(CampaignStore, RowsRoundTripTornLastRowIsCutDamagedRowIsAnError) {
   r.failed = true;
   r.capsized = true;
   r.failure_time_s = 1.0 / 3.0;
+  r.broaching_time_s = 59.200000000000003;  // surf_riding_time_s stays NaN: an empty field
   r.max_abs_roll_deg = 70.000000000000014;
   r.t_final_s = r.exposure_s = 1.0 / 3.0;
   r.wall_s = 0.25;
   const auto back = parse_csv_row(plan, csv_row(plan, r));
   ASSERT_TRUE(back);
   EXPECT_EQ(back->failure_time_s, r.failure_time_s);  // bit for bit
+  EXPECT_EQ(back->broaching_time_s, r.broaching_time_s);
+  EXPECT_TRUE(std::isnan(back->surf_riding_time_s));
   EXPECT_EQ(back->max_abs_roll_deg, r.max_abs_roll_deg);
   EXPECT_EQ(back->seed, r.seed);
   EXPECT_EQ(back->condition, 1);
