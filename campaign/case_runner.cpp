@@ -12,6 +12,7 @@
 #include "inprocess.hpp"
 #include "message_recorder.hpp"
 #include "shipsim/autopilot.hpp"
+#include "shipsim/hull_geometry_message.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/log_reader.hpp"
 #include "shipsim/wave_message.hpp"
@@ -109,8 +110,12 @@ void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResu
         [&](const std::string& ch, const std::vector<std::uint8_t>& b) { log->write(ch, b); },
         "inproc", config.integer("run.seed"));
     msgs->set_method(settings.method);
+    // The same messages as shipsim-run's log (integrator/run/main.cpp): the wave elevation in each
+    // STATE and the hull's geometry, so the case's summary equals shipsim-run's.
+    msgs->set_wave_field(field);
     msgs->emit(channel::kWaveField, wave_msg);
     msgs->emit(channel::kHullProperties, props_msg);
+    msgs->emit(channel::kHullGeometry, hull::geometry_message(model, config));
   }
   CaseRecorder rec(p.failure, course, msgs.get());
   InProcessForces forces(model);
