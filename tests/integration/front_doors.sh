@@ -160,18 +160,21 @@ check "summary text: the zig-zag line" grep -q '^zig-zag     10/10, L/V 11.5 s: 
 check "not a zig-zag: zigzag is null" holds '.zigzag == null' "$TMP/int-run/summary.json"
 
 # 8. Plots: the sea state, speed and heading in the titles; the wave at G, the surge speed and the
-# track, with the capsize marked (capsize.ini capsizes at about 22 s).
+# track, with the capsize marked at the summary's capsize time (the title's H from capsize.ini).
 "$RUN" "$S/capsize.ini" --out "$TMP/cap" > /dev/null
 "$LOG" plot "$TMP/cap/run.lcmlog" --out "$TMP/cap/plots" > "$TMP/plot.out" 2> "$TMP/plot.err"
 check "plot: exit 0 and nothing on stderr ($(cat "$TMP/plot.err"))" bash -c "[ ! -s '$TMP/plot.err' ]"
 for f in ship track; do
   check "plot: $f.png is a PNG" bash -c "[ \"\$(head -c 8 '$TMP/cap/plots/$f.png' | od -An -tx1 | tr -d ' ')\" = 89504e470d0a1a0a ]"
 done
-check "plot titles: sea state, speed, heading" \
-  grep -q "title 'capsize, rk4 (inproc): regular H 3.45 m lambda 34.5 m, waves at 10 deg relative, 6 m/s, heading 0 deg'" "$TMP/cap/plots/plots.gp"
+cap_h=$(printf '%g' "$(sed -n 's/^height_m *= *\([0-9.]*\).*/\1/p' "$S/capsize.ini")")
+check "plot titles: sea state, speed, heading (H $cap_h m)" \
+  grep -q "title 'capsize, rk4 (inproc): regular H $cap_h m lambda 34.5 m, waves at 10 deg relative, 6 m/s, heading 0 deg'" "$TMP/cap/plots/plots.gp"
 check "plots: wave elevation, surge speed, track" bash -c "grep -q \"'wave_elevation_m' with lines\" '$TMP/cap/plots/plots.gp' &&
   grep -q \"'u_mps' with lines\" '$TMP/cap/plots/plots.gp' && grep -q \"'y_m':'x_m' with lines\" '$TMP/cap/plots/plots.gp'"
-check "plots: the capsize marked" bash -c "grep -q \"title 'capsize'\" '$TMP/cap/plots/plots.gp' && grep -q '^set arrow 1 from 21\.' '$TMP/cap/plots/plots.gp'"
+cap_t=$(jq -r '.capsize_time_s' "$TMP/cap/summary.json")
+check "plots: the capsize marked at t = $cap_t s" bash -c "grep -q \"title 'capsize'\" '$TMP/cap/plots/plots.gp' &&
+  grep -q \"^set arrow 1 from \$(printf '%g' '$cap_t'), graph 0\" '$TMP/cap/plots/plots.gp'"
 
 # 8. shipsim-study counts the runs it makes (2 references + 2 methods x 2 repeats = 6), and with
 # explicit methods only draws no empty convergence figure (and gnuplot has nothing to complain of).

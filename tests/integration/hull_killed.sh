@@ -62,7 +62,7 @@ check "hung: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "hung: the run stops within 1 + 3 s of the stop (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 4) }'
 check "hung: the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/hung.err"
 check "hung: its last event is the error from hull_forces" \
-  grep -q '"end":{"kind":2,"node":"hull_forces"' "$TMP/hung/summary.json"
+  holds '.end.kind == "error" and .end.node == "hull_forces"' "$TMP/hung/summary.json"
 sleep 0.2
 check "hung: no process left behind, the stopped one included ($(leftover_processes | tr '\n' ' '))" \
   [ -z "$(leftover_processes)" ]
@@ -81,7 +81,8 @@ kill -KILL $wave
 wait $launcher
 rc=$?
 check "wave: the run completes, exit 0 (rc $rc: $(tail -n 1 "$TMP/wave.err"))" [ "$rc" = 0 ]
-check "wave: it reached t_end" grep -q '"end":{"kind":0,"node":"integrator","message":"reached t_end' "$TMP/wave/summary.json"
+check "wave: it reached t_end" \
+  holds '.end.kind == "end" and .end.node == "integrator" and (.end.message | startswith("reached t_end"))' "$TMP/wave/summary.json"
 "$BIN/shipsim-log" csv "$TMP/wave-ref/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/wave-a.csv"
 "$BIN/shipsim-log" csv "$TMP/wave/run.lcmlog" --channel SHIPSIM_STATE | awk -F, '!seen[$1]++' > "$TMP/wave-b.csv"
 check "wave: the trajectory is the undisturbed one (201 states)" \
