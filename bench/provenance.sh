@@ -5,8 +5,9 @@
 provenance_commit() {
   local root=$1 c
   c=$(git -C "$root" rev-parse --short=12 HEAD 2>/dev/null) || { echo unknown; return; }
-  # (build outputs are ignored; a change to any tracked file marks the result)
-  if ! git -C "$root" diff --quiet HEAD -- 2>/dev/null; then c="$c (+changes)"; fi
+  # (build outputs are ignored; a change to any tracked file but the generated docs/ marks the
+  # result: a regeneration pass writes docs/ as it goes, and those outputs are not its inputs)
+  if ! git -C "$root" diff --quiet HEAD -- . ':(exclude)docs' 2>/dev/null; then c="$c (+changes)"; fi
   echo "$c"
 }
 provenance_machine() {

@@ -86,13 +86,11 @@ void run_into(const Plan& p, const Case& k, const std::string& log_dir, CaseResu
   const wave::WaveField sea = wave::from_config(config);
   // The sea and the ship go through their messages, as in shipsim-run, so a case is bit-identical
   // to `shipsim-run` on the same configuration.
-  const auto wave_msg = wave::to_message(sea, 0, 0);
-  wave::WaveField field;
-  wave::from_message(wave_msg, field);
-  model.set_wave_field(field);
-  const auto props_msg = to_message(model.properties(), 0);
-  HullProperties props;
-  from_message(props_msg, props);
+  const InProcessCase io = through_messages(model, sea);
+  const auto& wave_msg = io.wave_msg;
+  const auto& props_msg = io.props_msg;
+  const HullProperties& props = io.props;
+  const wave::WaveField& field = io.field;
   const double course = deg2rad(config.optional_number("autopilot.heading_deg")
                                     .value_or(config.number("initial.heading_deg")));
 

@@ -8,12 +8,33 @@
 
 #include <shipsim/rudder_cmd_t.hpp>
 
+#include "hull_properties_message.hpp"
 #include "message_recorder.hpp"
 #include "shipsim/autopilot.hpp"
+#include "shipsim/wave_message.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/ship_dynamics.hpp"
 
 namespace shipsim {
+
+// The sea and the ship as the processes see them: passed through their messages (encoded and
+// decoded), exactly as over LCM, so an in-process run (shipsim-run, a campaign case) is
+// bit-identical to the process network. The messages are kept for the run's log.
+struct InProcessCase {
+  wave_field_t wave_msg;
+  hull_properties_t props_msg;
+  wave::WaveField field;  // the sea as decoded from wave_msg
+  HullProperties props;
+};
+inline InProcessCase through_messages(hull::HullModel& model, const wave::WaveField& sea) {
+  InProcessCase c;
+  c.wave_msg = wave::to_message(sea, 0, 0);
+  wave::from_message(c.wave_msg, c.field);
+  model.set_wave_field(c.field);
+  c.props_msg = to_message(model.properties(), 0);
+  from_message(c.props_msg, c.props);
+  return c;
+}
 
 class InProcessForces final : public ForceSource {
  public:

@@ -135,13 +135,11 @@ int main(int argc, char** argv) {
     if (cl.check_only) return 0;
 
     // The sea and the ship go through their messages, exactly as over LCM.
-    const auto wave_msg = wave::to_message(sea, 0, 0);
-    wave::WaveField field;
-    wave::from_message(wave_msg, field);
-    model.set_wave_field(field);
-    const auto props_msg = to_message(model.properties(), 0);
-    HullProperties props;
-    from_message(props_msg, props);
+    const InProcessCase io = through_messages(model, sea);
+    const auto& wave_msg = io.wave_msg;
+    const auto& props_msg = io.props_msg;
+    const HullProperties& props = io.props;
+    const wave::WaveField& field = io.field;
 
     // Ctrl-C or a TERM ends the run between two steps: the log is closed and summarised as usual,
     // its last event says "interrupted".
