@@ -7,8 +7,13 @@ target_link_libraries(shipsim_logger PUBLIC shipsim_common shipsim_lcmtypes
 target_include_directories(shipsim_logger PRIVATE ${PROJECT_SOURCE_DIR}/common/lcm)
 
 # follow.cpp listens to a live network, so it goes into the tool, not the library.
-add_executable(shipsim-log main.cpp follow.cpp)
-target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_lcm shipsim_warnings)
+# eigen.cpp rebuilds a run's right-hand side from its RUN_INFO with shipsim-run's libraries and its
+# in-process force source (integrator/run/inprocess.hpp, which includes from integrator/node).
+add_executable(shipsim-log main.cpp follow.cpp eigen.cpp)
+target_include_directories(shipsim-log PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run
+  ${PROJECT_SOURCE_DIR}/integrator/node)
+target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_lcm shipsim_integrator shipsim_hull
+  shipsim_wave shipsim_autopilot shipsim_warnings)
 
 # shipsim_recorder: the writer thread of shipsim-record (LCM's event-log API, no network).
 add_library(shipsim_recorder recorder.cpp)

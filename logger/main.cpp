@@ -7,6 +7,8 @@
 //                                           the paper's Table 1 measure of A against REF
 //   shipsim-log plot LOG --out DIR          PNG figures (gnuplot): motions, rudder, solver
 //   shipsim-log follow [--lcm-url URL]      a live table of a running network
+//   shipsim-log eigen LOG [--at T,.. | --every DT] [--json] [--png FILE]
+//                                           eigenvalues of the right-hand side at logged states
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "eigen_tool.hpp"
 #include "shipsim/cli.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/follow.hpp"
@@ -44,9 +47,16 @@ const char* kUsage =
     "  follow [--lcm-url URL] [--every N] [--silence S]\n"
     "                                       a live table of a running network, every N-th state\n"
     "                                       (default 10); ends with the run, or after S s of silence\n"
+    "  eigen LOG [--at T1,T2,... | --every DT] [--modes N] [--json] [--png FILE | --out DIR]\n"
+    "                                       eigenvalues of the ship's right-hand side (Jacobian by\n"
+    "                                       central differences) at the logged states nearest the\n"
+    "                                       times (default: 11 times over the run), each mode named\n"
+    "                                       by its degree of freedom; a PNG of |lambda| per DOF with\n"
+    "                                       the method's stability bound R/h\n"
     "Examples:\n"
     "  shipsim-log summary out/capsize/run.lcmlog\n"
     "  shipsim-log compare out/a/run.lcmlog out/ref/run.lcmlog --signals roll,wave_elevation\n"
+    "  shipsim-log eigen out/capsize/run.lcmlog --at 10,40,60 --png out/capsize/eigen.png\n"
     "Exit status: 0, 2 bad input (also a file that is not an LCM log), 3 gaps found, 1 other "
     "failures.";
 
@@ -350,6 +360,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> logs_in;
   double dt = 0, silence = 10;
   int every = 10;
+  std::string every_text;
+  logs::EigenOptions eig;
   po::options_description own("shipsim-log options");
   own.add_options()
       ("json", "summary, gaps, compare: JSON")
@@ -359,7 +371,13 @@ int main(int argc, char** argv) {
        "sway, heave_velocity, roll_rate, pitch_rate, yaw_rate, rudder, rudder_cmd, wave_elevation")
       ("dt", po::value<double>(&dt), "compare: a uniform grid of this step [s] (default: REF's states)")
       ("out", po::value<std::string>(&out_dir), "plot: output directory")
-      ("every", po::value<int>(&every), "follow: print every N-th state (default 10)")
+      ("every", po::value<std::string>(&every_text),
+       "follow: print every N-th state (default 10); eigen: a state every DT [s]")
+      ("at", po::value<std::string>(&eig.at), "eigen: comma-separated times [s]")
+      ("modes", po::value<int>(&eig.modes), "eigen: modes listed per time in the table (default 8)")
+      ("fd-step", po::value<double>(&eig.fd_step),
+       "eigen: relative difference step of the Jacobian (default 1e-6)")
+      ("png", po::value<std::string>(&eig.png), "eigen: write |lambda| per DOF to this PNG")
       ("silence", po::value<double>(&silence), "follow: give up after this long without a message [s]");
   // The command and the logs: positional words, not options (and not in --help's option list).
   po::options_description words;
@@ -368,7 +386,8 @@ int main(int argc, char** argv) {
       ("log", po::value<std::vector<std::string>>(&logs_in)->composing(), "");
   // Positional form: shipsim-log COMMAND LOG [LOG] [options]
   const std::set<std::string> with_value = {"--channel", "--signals", "--dt", "--out",
-                                            "--lcm-url", "--every", "--silence"};
+                                            "--lcm-url", "--every", "--silence",
+                                            "--at", "--modes", "--fd-step", "--png"};
   std::vector<std::string> args = {argv[0]};
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -389,6 +408,14 @@ int main(int argc, char** argv) {
                                false, words);
   return guarded_main(prog, [&]() -> int {
     if (command.empty()) throw ConfigError("expected a command and a log (see --help)");
+    if (!every_text.empty() && command != "eigen") {
+      char* end = nullptr;
+      const long v = std::strtol(every_text.c_str(), &end, 10);
+      if (*end != '\0' || v < 1 || v > 1000000000) {
+        throw ConfigError("--every " + every_text + ": expected a whole number >= 1");
+      }
+      every = static_cast<int>(v);
+    }
     if (command == "follow") {
       if (!logs_in.empty()) throw ConfigError("follow: takes no log; it listens on --lcm-url");
       if (cl.lcm_url.empty()) throw ConfigError("follow: --lcm-url URL (or $SHIPSIM_LCM_URL) is required");
@@ -428,7 +455,23 @@ int main(int argc, char** argv) {
       return cmd_compare(logs_in[0], logs_in[1], signals, dt, json);
     }
     if (command == "plot") return cmd_plot(log, out_dir);
+    if (command == "eigen") {
+      eig.json = json;
+      if (!every_text.empty()) {
+        char* end = nullptr;
+        eig.every = std::strtod(every_text.c_str(), &end);
+        eig.every_given = true;
+        if (*end != '\0' || !(eig.every > 0) || !std::isfinite(eig.every)) {
+          throw ConfigError("--every " + every_text + ": expected an interval > 0 [s]");
+        }
+      }
+      if (!out_dir.empty() && eig.png.empty()) {
+        std::filesystem::create_directories(out_dir);
+        eig.png = (std::filesystem::path(out_dir) / "eigen.png").string();
+      }
+      return logs::cmd_eigen(log, eig);
+    }
     throw ConfigError("unknown command '" + command +
-                      "' (allowed: summary, csv, info, gaps, compare, plot, follow)");
+                      "' (allowed: summary, csv, info, gaps, compare, plot, follow, eigen)");
   });
 }

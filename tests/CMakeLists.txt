@@ -79,6 +79,8 @@ shipsim_net_test(viewer_live viewer_live.sh)
 set_tests_properties(viewer_page viewer_live PROPERTIES SKIP_RETURN_CODE 77)
 shipsim_net_test(manoeuvre_summary manoeuvre_summary.sh)
 shipsim_net_test(log_tools log_tools.sh)
+# shipsim-log eigen (issue 13): the roll pair and the servo mode of a roll-decay run, consistency.
+shipsim_net_test(eigen_tool eigen_tool.sh)
 # The front doors (issue 17): one option family, defaults from any directory, one-line refusals,
 # warnings, interruption keeping the log and the summary, help, summary and CSV formats.
 shipsim_net_test(front_doors front_doors.sh)
