@@ -102,6 +102,7 @@ EigenCase::EigenCase(const std::string& log) : log_(log) {
   config_ = std::make_unique<Config>(Config::from_ini_text(ri->config_ini, log + " (RUN_INFO)"));
   method_ = ri->method;
   h_ = config_->number("integrator.h");
+  fixed_ = config_->str("integrator.mode") == "fixed";
   model_ = std::make_unique<hull::HullModel>(*config_);
   // The sea and the ship go through their messages, as in shipsim-run.
   wave::WaveField field;
@@ -146,8 +147,9 @@ double EigenCase::roll_natural_frequency() const {
 }
 
 double EigenCase::stability_bound() const {
+  // Adaptive runs choose their own steps: integrator.h is only the first, so no line is drawn.
   const double r = stability_radius(method_);
-  return r > 0 && h_ > 0 ? r / h_ : 0;
+  return fixed_ && r > 0 && h_ > 0 ? r / h_ : 0;
 }
 
 size_t EigenCase::nearest(double t) const {
@@ -237,6 +239,7 @@ int cmd_eigen(const std::string& log, const EigenOptions& o) {
     j.key("log").value(log);
     j.key("method").value(c.method());
     j.key("h").value(c.h());
+    j.key("fixed_step").value(c.fixed());
     j.key("stability_bound");
     if (bound > 0) j.value(bound); else j.null();
     j.key("fd_step").value(o.fd_step);
@@ -268,7 +271,8 @@ int cmd_eigen(const std::string& log, const EigenOptions& o) {
   } else {
     std::printf("# %s: method %s, h = %g s; ", log.c_str(), c.method().c_str(), c.h());
     if (bound > 0) std::printf("explicit stability bound |lambda| < R/h = %.4g 1/s\n", bound);
-    else std::printf("no real-axis stability bound (implicit or unknown method)\n");
+    else std::printf("no stability bound line (%s)\n",
+                     c.fixed() ? "an implicit method, or none known" : "adaptive steps");
     for (const auto& s : out) {
       std::printf("t = %.3f s\n  %-26s %11s  %-8s %6s\n", s.t, "lambda [1/s]", "|lambda|", "dof", "share");
       const int n = std::min(o.modes, static_cast<int>(s.modes.size()));

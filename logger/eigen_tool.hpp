@@ -45,6 +45,7 @@ class EigenCase {
   Eigen::Matrix<double, kStateSize, kStateSize> jacobian(size_t k, double rel_step);
   const std::string& method() const { return method_; }
   double h() const { return h_; }
+  bool fixed() const { return fixed_; }
   double stability_bound() const;  // R / h of an explicit method, 0 if none
   StateVector weights() const;      // the DOF shares' energy weights
   double roll_natural_frequency() const;  // hydrostatic, small angles [rad/s]
@@ -53,6 +54,7 @@ class EigenCase {
  private:
   std::string log_, method_;
   double h_ = 0;
+  bool fixed_ = true;
   std::unique_ptr<Config> config_;
   std::unique_ptr<hull::HullModel> model_;
   HullProperties props_;

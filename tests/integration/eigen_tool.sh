@@ -63,6 +63,14 @@ check "eigen --every 20: four times (0, 20, 40, 60 s)" [ "$(grep -c '^t = ' "$TM
 check "eigen: the table names the rk4 bound 2.785/0.05" grep -q 'R/h = 55.7' "$TMP/table.txt"
 check "eigen: a PNG" bash -c "[ -s '$TMP/eigen.png' ] && head -c 4 '$TMP/eigen.png' | grep -q PNG"
 
+# An adaptive run draws no bound (integrator.h is only its first step); fixed-step dopri5 does.
+"$BIN/shipsim-run" --scenario "$TMP/roll_decay.ini" --method dopri5 --set integrator.mode=adaptive \
+  --set integrator.t_end=2 --out "$TMP/adaptive" -q > /dev/null 2>&1
+check "adaptive dopri5: no bound" bash -c "'$LOG' eigen '$TMP/adaptive/run.lcmlog' --at 1 --json | grep -q '\"stability_bound\":null'"
+"$BIN/shipsim-run" --scenario "$TMP/roll_decay.ini" --method dopri5 --set integrator.h=0.1 \
+  --set integrator.t_end=2 --out "$TMP/fixed" -q > /dev/null 2>&1
+check "fixed dopri5, h = 0.1: bound 3.3066/0.1" bash -c "'$LOG' eigen '$TMP/fixed/run.lcmlog' --at 1 --json | grep -q '\"stability_bound\":33.06'"
+
 # Bad input: one line, exit status 2, nothing on stdout.
 echo "not a log" > "$TMP/notalog.txt"
 expect_error "a file that is not a log" "notalog.txt" "$LOG" eigen "$TMP/notalog.txt"
