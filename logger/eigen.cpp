@@ -297,6 +297,7 @@ void write_eigen_png(const std::vector<Spectrum>& out, const EigenCase& c, const
   {
     // Per time, the largest |lambda| of each DOF group (NaN where the group has no mode).
     std::ofstream f(dat);
+    f.precision(9);
     f << "# t";
     for (int g = 0; g < kDofGroups; ++g) f << " " << dof_group_name(g);
     f << "\n";
@@ -308,7 +309,9 @@ void write_eigen_png(const std::vector<Spectrum>& out, const EigenCase& c, const
         if (std::isnan(v) || std::abs(m.lambda) > v) v = std::abs(m.lambda);
       }
       f << s.t;
-      for (double v : top) f << " " << (std::isnan(v) || v <= 0 ? std::string("NaN") : std::to_string(v));
+      for (double v : top) {
+        if (std::isnan(v) || v <= 0) f << " NaN"; else f << " " << v;  // (log axis: no zeros)
+      }
       f << "\n";
     }
   }
