@@ -135,6 +135,12 @@ class GuardedProblem final : public Problem {
   }
   bool has_jacobian() const override { return p_.has_jacobian(); }
   void jacobian(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override { p_.jacobian(t, y, J); }
+  // (forwarded too: without it the guarded probe differenced df/dt while the timed runs took the
+  // problem's own, and their f-evaluation counts disagreed)
+  bool has_time_derivative() const override { return p_.has_time_derivative(); }
+  void time_derivative(double t, const Eigen::Ref<const Vec>& y, Eigen::Ref<Vec> ft) override {
+    p_.time_derivative(t, y, ft);
+  }
 
  private:
   Problem& p_;
