@@ -10,6 +10,8 @@
 #   bench/view_load.sh [RUNS]
 set -eu
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+. "$root/bench/provenance.sh"
+provenance=$(provenance "$root")  # taken before the run: the tree it ran from
 bin=${SHIPSIM_BIN_DIR:-$root/build/bin}
 runs=${1:-3}
 chromium=$(command -v chromium) || { echo "view_load.sh: chromium is not installed (scripts/bootstrap)" >&2; exit 2; }
@@ -54,6 +56,8 @@ load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 out="$root/docs/results/view_load.md"
 {
   echo "# shipsim-view: file size and load time"
+  echo
+  echo "Generated from $provenance."
   echo
   echo "Written by \`bench/view_load.sh $runs\` (medians of $runs loads in headless chromium $("$chromium" --version 2>/dev/null | awk '{print $2}'),"
   echo "WebGL through SwiftShader, window 1400x800; $(nproc) cores, load average $load_before before and"
