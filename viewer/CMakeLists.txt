@@ -26,3 +26,7 @@ add_dependencies(shipsim_viewer shipsim_view_page)
 
 add_executable(shipsim-view main.cpp live_server.cpp)
 target_link_libraries(shipsim-view PRIVATE shipsim_viewer shipsim_lcm shipsim_warnings Threads::Threads)
+# GCC 12 reports a false -Wmaybe-uninitialized inside Boost.Beast's HTTP parser (boost::optional in
+# basic_parser::content_length, /usr/include/boost/beast/http/impl/basic_parser.hpp) once the
+# sanitizers change inlining; the warning is in Boost's code, not ours, so it is off for this file.
+set_source_files_properties(live_server.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
