@@ -45,10 +45,14 @@ std::string with_receive_buffer(std::string url, long bytes) {
 
 struct Recorder {
   shipsim::logs::ThreadedLogWriter* writer = nullptr;
-  void on_message(const lcm::ReceiveBuffer* rb, const std::string& channel) {
-    writer->push(channel, rb->data, rb->data_size, rb->recv_utime);
-  }
 };
+
+// A plain function with the recorder as its context, as the nodes subscribe (LcmNode): LCM 1.3.1's
+// method-handler template on a class in this file gave the callback a wrong user pointer under
+// UBSan ("member access within misaligned address 0x1" in lcm-cpp-impl.hpp's cb_func).
+void on_message(const lcm::ReceiveBuffer* rb, const std::string& channel, Recorder* rec) {
+  rec->writer->push(channel, rb->data, rb->data_size, rb->recv_utime);
+}
 
 }  // namespace
 
@@ -102,7 +106,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   Recorder rec;
-  lcm::Subscription* sub = lcm.subscribe(".*", &Recorder::on_message, &rec);
+  lcm::Subscription* sub = lcm.subscribeFunction(".*", &on_message, &rec);
   sub->setQueueCapacity(0);  // 0 = no limit (lcm.h, lcm_subscription_set_queue_capacity)
 
   // The file appears only once the subscription exists: the launcher waits for it.
