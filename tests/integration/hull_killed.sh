@@ -16,12 +16,7 @@ for _ in $(seq 1 100); do
 done
 sleep 1.0  # well into the run
 check "the hull process was found" [ -n "$hull" ]
-kill -KILL $hull
-t0=$(date +%s.%N)
-wait $launcher
-rc=$?
-t1=$(date +%s.%N)
-elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+signal_and_wait KILL "$hull" "$launcher"
 check "the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "the run stops within 5 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }'
 check "the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/stderr"
@@ -52,12 +47,7 @@ launcher=$!
 hull=$(find_node shipsim-hull "$TMP/hung.ini" "$TMP/hung.out")
 sleep 1.0
 check "hung: the hull process was found" [ -n "$hull" ]
-kill -STOP $hull
-t0=$(date +%s.%N)
-wait $launcher
-rc=$?
-t1=$(date +%s.%N)
-elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+signal_and_wait STOP "$hull" "$launcher"
 check "hung: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "hung: the run stops within 1 + 3 s of the stop (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 4) }'
 check "hung: the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/hung.err"

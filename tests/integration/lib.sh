@@ -30,6 +30,17 @@ check() {  # check DESCRIPTION COMMAND...: one assertion
     echo "FAILED: $what" >&2
   fi
 }
+# signal_and_wait SIGNAL PID LAUNCHER: sends SIGNAL to a node, waits for the launcher; sets rc (the
+# launcher's exit status) and elapsed (seconds from the signal to that exit).
+signal_and_wait() {
+  kill -"$1" "$2"
+  local t0 t1
+  t0=$(date +%s.%N)
+  wait "$3"
+  rc=$?
+  t1=$(date +%s.%N)
+  elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+}
 holds() {  # holds JQ-CONDITION FILE: the JSON file satisfies the condition
   jq -e "$1" "$2" > /dev/null
 }

@@ -107,12 +107,7 @@ for _ in $(seq 1 100); do
 done
 sleep 1.5  # well into the run
 check "killed: the autopilot process was found" [ -n "$pilot" ]
-kill -KILL $pilot
-t0=$(date +%s.%N)
-wait $launcher
-rc=$?
-t1=$(date +%s.%N)
-elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+signal_and_wait KILL "$pilot" "$launcher"
 check "killed: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check "killed: the run stops within 3 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 3) }'
 check "killed: the error names the autopilot" grep -q "autopilot silent for .* (real-time mode)" "$TMP/killed.err"
