@@ -36,10 +36,10 @@ target_link_libraries(shipsim-ode PRIVATE shipsim_integrator shipsim_warnings)
 
 # shipsim-study: the paper's method comparison from runs' logs (study/; the analysis has no LCM
 # network in it, it reads logs).
-add_library(shipsim_study study/study.cpp study/study_report.cpp)
+add_library(shipsim_study study/study.cpp study/study_report.cpp study/sweep.cpp)
 target_include_directories(shipsim_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(shipsim_study PUBLIC shipsim_logger PRIVATE shipsim_warnings)
+target_link_libraries(shipsim_study PUBLIC shipsim_logger PRIVATE shipsim_integrator shipsim_warnings)
 add_executable(shipsim-study study/main.cpp)
 target_compile_definitions(shipsim-study PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(shipsim-study PRIVATE shipsim_study shipsim_integrator shipsim_warnings)
+target_link_libraries(shipsim-study PRIVATE shipsim_study shipsim_integrator shipsim_warnings Threads::Threads)
 add_dependencies(shipsim-study shipsim-run)

@@ -1,22 +1,30 @@
 // shipsim-study: runs one scenario with every method (the paper's section 6), in-process through
 // shipsim-run and/or over the LCM network through shipsim-launch, then writes Tables 1 and 2, the
 // time table, the figures and study.json from the runs' logs.
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "shipsim/cli.hpp"
 #include "shipsim/integrator.hpp"
 #include "shipsim/simulation.hpp"
 #include "shipsim/study.hpp"
+#include "shipsim/sweep.hpp"
+
+extern char** environ;
 
 using namespace shipsim;
 namespace fs = std::filesystem;
@@ -38,20 +46,35 @@ fs::path own_directory() {
 }
 
 // Runs argv with stdout and stderr into `output`; returns the exit status (128 + signal if killed).
+// posix_spawn, not fork: the sweep's workers call this from several threads at once, and a forked
+// child of a threaded process may only make async-signal-safe calls.
 int run_child(const std::vector<std::string>& argv, const fs::path& output,
               const std::vector<std::pair<std::string, std::string>>& env) {
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    FILE* f = std::freopen(output.c_str(), "w", stdout);
-    if (!f || dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(127);
-    for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    std::fprintf(stderr, "exec %s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e; ++e) {
+    const std::string kv(*e);
+    const bool replaced = std::any_of(env.begin(), env.end(), [&](const auto& p) {
+      return kv.compare(0, p.first.size() + 1, p.first + "=") == 0;
+    });
+    if (!replaced) env_text.push_back(kv);
+  }
+  for (const auto& [k, v] : env) env_text.push_back(k + "=" + v);
+  std::vector<char*> envp, args;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  std::vector<std::string> argv_copy = argv;
+  for (auto& a : argv_copy) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), envp.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) {
+    std::ofstream(output) << "exec " << argv.front() << ": " << std::strerror(rc) << "\n";
+    return 127;
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
@@ -71,7 +94,7 @@ std::string last_line(const fs::path& file) {
 struct Runner {
   fs::path bin_dir, launcher, out_dir, scenario;
   std::vector<std::string> sets;
-  mutable int runs = 0;  // every run made: references, repeats, refinements
+  mutable std::atomic<int> runs{0};  // every run made: references, repeats, refinements, sweep points
 
   // One run; returns its log path, or throws with the run's last output line.
   std::string run(const std::string& label, const std::string& transport,
@@ -107,6 +130,56 @@ std::string fmt_h(double h, int precision = 17) {
   return o.str();
 }
 
+// The sweep's runs, on a bounded pool of `jobs` workers taking the next (point, method) in grid
+// order; each result goes to its own slot, so the output order is the grid's whatever finishes
+// first.
+void run_sweep(const Runner& runner, study::Sweep& sw, int jobs, const std::string& mode) {
+  const auto points = study::sweep_points(sw.axes);
+  const std::size_t n_methods = sw.methods.size();
+  const std::size_t n = points.size() * n_methods;
+  sw.runs.assign(n, {});
+  sw.jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), n));
+  std::cerr << "shipsim-study: sweep: " << points.size() << " points x " << n_methods
+            << " methods = " << n << " runs on " << sw.jobs << " workers\n";
+  const bool sweeps_h = std::any_of(sw.axes.begin(), sw.axes.end(),
+                                    [](const auto& a) { return a.key == "integrator.h"; });
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&]() {
+    for (std::size_t k; (k = next.fetch_add(1)) < n;) {
+      const std::size_t p = k / n_methods;
+      const std::string& m = sw.methods[k % n_methods];
+      const bool own_steps = !ode::make_integrator(m)->supports_fixed_step();
+      std::vector<std::string> sets{"integrator.method=" + m,
+                                    own_steps ? "integrator.mode=adaptive" : mode};
+      if (!sweeps_h) sets.push_back("integrator.h=" + fmt_h(sw.h));
+      sets.insert(sets.end(), points[p].begin(), points[p].end());
+      double h = sw.h;
+      for (const auto& kv : points[p])
+        if (kv.rfind("integrator.h=", 0) == 0) h = std::stod(kv.substr(13));
+      char label[32];
+      std::snprintf(label, sizeof label, "p%03zu.", p);
+      study::SweepRun& run = sw.runs[k];
+      run.point = p;
+      try {
+        const std::string log = runner.run(std::string("sweep/") + label + m, "inproc", sets);
+        run.result = study::result_from(study::read_trajectory(log), m, "inproc", h,
+                                        sw.adaptive || own_steps);
+        run.result.log_in_dir = fs::relative(log, runner.out_dir).string();
+      } catch (const std::exception& e) {
+        run.result.method = m;
+        run.result.transport = "inproc";
+        run.result.h = h;
+        run.result.error = e.what();
+      }
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int i = 0; i < sw.jobs; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  sw.wall_total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +189,8 @@ int main(int argc, char** argv) {
   double h = 0;
   int repeats = 3, ref_divisor = 8;
   bool adaptive = false, json = false, refine = false;
+  std::vector<std::string> sweep_args;
+  int jobs = 0;
   po::options_description own("shipsim-study options");
   own.add_options()
       ("methods", po::value<std::string>(&methods_arg),
@@ -128,13 +203,21 @@ int main(int argc, char** argv) {
       ("refine", po::bool_switch(&refine), "also run every method at h/2 (capsize-time refinement)")
       ("reference-divisor", po::value<int>(&ref_divisor),
        "the radau-iia-3 reference runs at h / this (default 8)")
+      ("sweep", po::value<std::vector<std::string>>(&sweep_args)->composing(),
+       "KEY=v1,v2,...: run the methods over these values of a scenario key (h for integrator.h); "
+       "twice for a grid. Writes sweep.md, sweep.json and a heat map per method, one in-process run "
+       "per point and method, no references")
+      ("jobs", po::value<int>(&jobs),
+       "--sweep: runs at once (default: the number of cores)")
       ("out", po::value<std::string>(&out_dir), "output directory (required)")
       ("json", po::bool_switch(&json), "print study.json on stdout");
   auto cl = parse_command_line(argc, argv, prog,
                                "Runs a scenario with every integration method and compares them "
                                "(the paper's Tables 1 and 2, time consumption, figures).\n"
                                "Example: shipsim-study scenarios/capsize.ini --methods rk4,radau-iia-3 "
-                               "--out out/study",
+                               "--out out/study\n"
+                               "Example: shipsim-study scenarios/capsize.ini --methods rk4,radau-iia-3 "
+                               "--sweep h=0.05,0.1 --sweep rudder.time_constant_s=0.1,1 --out out/sweep",
                                own, false);
   scenario = cl.config_file;  // --scenario, --config or the positional scenario
   return guarded_main(prog, [&]() -> int {
@@ -172,6 +255,28 @@ int main(int argc, char** argv) {
     for (const auto& t : transports)
       if (t != "inproc" && t != "lcm")
         throw ConfigError("--transport: '" + t + "' is not allowed; allowed inproc, lcm or inproc,lcm");
+    std::vector<study::SweepAxis> axes;
+    for (const auto& a : sweep_args) {
+      axes.push_back(study::parse_sweep_axis(a));
+      for (std::size_t k = 0; k + 1 < axes.size(); ++k)
+        if (axes[k].key == axes.back().key)
+          throw ConfigError("--sweep " + axes.back().key + ": swept twice");
+    }
+    if (!axes.empty()) {
+      if (axes.size() > 2) throw ConfigError("--sweep: at most two keys (a grid; the heat map's two axes)");
+      for (const auto& a : axes)
+        if (a.key == "integrator.h" && cl.vm.count("h"))
+          throw ConfigError("--sweep integrator.h: excludes --h (the sweep sets the step)");
+      if (refine) throw ConfigError("--sweep: excludes --refine (sweep h instead)");
+      if (transports != std::vector<std::string>{"inproc"})
+        throw ConfigError("--sweep: runs in process only (--transport inproc)");
+      if (cl.vm.count("jobs") && (jobs < 1 || jobs > 256)) throw ConfigError("--jobs: allowed 1 to 256");
+      auto sets = cl.overrides;
+      sets.push_back("integrator.h=" + fmt_h(h));
+      study::validate_sweep(scenario, sets, axes);
+    } else if (cl.vm.count("jobs")) {
+      throw ConfigError("--jobs: only with --sweep");
+    }
     if (cl.check_only) return 0;
 
     Runner runner;
@@ -182,6 +287,42 @@ int main(int argc, char** argv) {
     runner.scenario = fs::absolute(scenario);
     runner.sets = cl.overrides;
     fs::create_directories(runner.out_dir);
+
+    if (!axes.empty()) {
+      study::Sweep sw;
+      sw.scenario = config.str("scenario.name");
+      sw.scenario_file = fs::path(scenario).is_absolute()
+                             ? fs::relative(runner.scenario, fs::current_path()).string()
+                             : fs::path(scenario).lexically_normal().string();
+      sw.h = h;
+      sw.adaptive = adaptive;
+      sw.axes = axes;
+      sw.methods = methods;
+      if (jobs < 1) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      run_sweep(runner, sw, jobs, adaptive ? "integrator.mode=adaptive" : "integrator.mode=fixed");
+      const fs::path fig_dir = runner.out_dir / "figures";
+      const bool figures = study::write_sweep_heatmaps(sw, fig_dir);
+      {
+        std::ofstream js(runner.out_dir / "sweep.json");
+        study::write_sweep_json(sw, js);
+      }
+      {
+        std::ofstream md(runner.out_dir / "sweep.md");
+        study::write_sweep_markdown(sw, md, figures ? "figures" : "");
+      }
+      if (!figures) std::cerr << prog << ": gnuplot not found: heat-map data and scripts only\n";
+      if (json) {
+        study::write_sweep_json(sw, std::cout);
+      } else {
+        std::cout << prog << ": sweep of " << study::sweep_points(axes).size() << " points x "
+                  << methods.size() << " methods, " << runner.runs << " runs on " << sw.jobs
+                  << " workers in " << sw.wall_total_s << " s; " << (runner.out_dir / "sweep.md").string()
+                  << "\n";
+      }
+      const bool all_failed = std::all_of(sw.runs.begin(), sw.runs.end(),
+                                          [](const auto& r) { return !r.result.error.empty(); });
+      return all_failed ? 1 : 0;
+    }
 
     study::Study st;
     st.scenario = config.str("scenario.name");

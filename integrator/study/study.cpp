@@ -98,6 +98,7 @@ MethodResult result_from(const Trajectory& run, const std::string& method,
     r.jacobian_evals = st.jacobian_evals;
     r.lu_decompositions = st.lu_decompositions;
     r.newton_iterations = st.newton_iterations;
+    r.unconverged_steps = st.unconverged_steps;
     r.mean_convergence_rate = st.mean_convergence_rate;
     r.stiff_eigen_steps = st.stiff_eigen_steps;
     r.stiff_beta_steps = st.stiff_beta_steps;
@@ -179,6 +180,7 @@ void write_json(const Study& s, std::ostream& out) {
     j.key("jacobian_evals").value(m.jacobian_evals);
     j.key("lu_decompositions").value(m.lu_decompositions);
     j.key("newton_iterations").value(m.newton_iterations);
+    j.key("unconverged_steps").value(m.unconverged_steps);
     j.key("mean_convergence_rate")
         .value_or_null(m.mean_convergence_rate >= 0 ? std::optional<double>(m.mean_convergence_rate)
                                                     : std::nullopt);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "run_tool.hpp"
+#include "shipsim/json_writer.hpp"
 #include "shipsim/study.hpp"
 
 namespace fs = std::filesystem;
@@ -125,11 +126,92 @@ TEST(StudyTool, BadInputIsOneLineExitTwoAndWritesNothing) {
                         Case{scen + " --h=-1", "--h"},
                         Case{scen + " --repeats 0", "--repeats"},
                         Case{scen + " --set integrator.h=fast", "integrator.h"},
-                        Case{"--scenario /nonexistent.ini", "/nonexistent.ini"}}) {
+                        Case{"--scenario /nonexistent.ini", "/nonexistent.ini"},
+                        // --sweep: the key named, before any run (issue 13)
+                        Case{scen + " --sweep nosuch.key=1,2", "nosuch.key"},
+                        Case{scen + " --sweep rudder.time_constant_s=0.1,abc", "rudder.time_constant_s"},
+                        Case{scen + " --sweep forces.added_mass_form=mass-matrix,lagged",
+                             "forces.added_mass_form"},
+                        Case{scen + " --sweep h=0.05,0.2", "integrator.h=0.2"},  // output_dt 0.1
+                        Case{scen + " --sweep h=", "integrator.h"},
+                        Case{scen + " --sweep integrator.method=rk4", "integrator.method"},
+                        Case{scen + " --sweep h=0.05 --h 0.05", "integrator.h"},
+                        Case{scen + " --sweep h=0.05 --transport lcm", "--sweep"}}) {
     const auto r = study(c.args + " --out " + out.string());
     EXPECT_EQ(r.status, 2) << c.args;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+}
+
+namespace {
+
+// The text JsonWriter makes of a value (shortest round trip), to find it in sweep.json.
+template <class T>
+std::string json_text(const T& v) {
+  std::ostringstream o;
+  shipsim::JsonWriter(o).value(v);
+  return o.str();
+}
+
+}  // namespace
+
+// Issue 13: a sweep's runs are the separate runs (bit for bit: the same settings reach each
+// shipsim-run), reported in grid order whatever the worker pool finishes first. A short capsize
+// case with a fast steering gear (T = 0.01 s: h|lambda| = h / T, so the eigenvalue test fires for
+// rk4 at h = 0.05 s, bound 2.785, and not at 0.025 s).
+TEST(StudySweep, MatchesSeparateRunsInGridOrder) {
+  const fs::path out = fresh_dir("sweep");
+  const std::string scen = SHIPSIM_SOURCE_DIR "/scenarios/capsize.ini";
+  const std::string common = " --set integrator.t_end=3 --set rudder.time_constant_s=0.01";
+  const auto r = study("--scenario " + scen + common +
+                       " --methods rk4,radau-iia-3 --sweep h=0.025,0.05 --sweep rudder.max_rate_degps=5,50"
+                       " --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string js = read(out / "sweep.json");
+  const std::string run_tool_path = (fs::path(SHIPSIM_STUDY_TOOL).parent_path() / "shipsim-run").string();
+  std::size_t at = 0;
+  int checked = 0, fired = 0;
+  for (const char* h : {"0.025", "0.05"}) {
+    for (const char* rate : {"5", "50"}) {
+      for (const std::string m : {"rk4", "radau-iia-3"}) {
+        // The next run object of sweep.json is this point and method (grid order).
+        const std::string head = "{\"point\":{\"integrator.h\":\"" + std::string(h) +
+                                 "\",\"rudder.max_rate_degps\":\"" + rate + "\"},\"method\":\"" + m + "\"";
+        const auto pos = js.find("{\"point\":", at);
+        ASSERT_NE(pos, std::string::npos) << head;
+        ASSERT_EQ(js.compare(pos, head.size(), head), 0) << "expected " << head << " at " << js.substr(pos, 200);
+        const auto end = js.find("{\"point\":", pos + 1);
+        const std::string obj = js.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+        at = pos + 1;
+        // The same case run alone.
+        const fs::path dir = out / ("alone_" + std::string(h) + "_" + rate + "_" + m);
+        const auto alone = shipsim::testing::run_tool(
+            run_tool_path + " --config " + scen + common + " --set integrator.method=" + m +
+            " --set integrator.mode=fixed --set integrator.h=" + h + " --set rudder.max_rate_degps=" +
+            rate + " --out " + dir.string() + " > /dev/null");
+        ASSERT_EQ(alone.status, 0) << alone.err;
+        const auto res = shipsim::study::result_from(
+            shipsim::study::read_trajectory((dir / "run.lcmlog").string()), m, "inproc", std::stod(h), false);
+        EXPECT_NE(obj.find("\"max_h_lambda\":" + json_text(res.max_h_lambda)), std::string::npos) << obj;
+        EXPECT_NE(obj.find("\"steps\":" + json_text(res.steps) + ","), std::string::npos) << obj;
+        EXPECT_NE(obj.find("\"stiff_eigen_steps\":" + json_text(res.stiff_eigen_steps) + ","), std::string::npos) << obj;
+        EXPECT_NE(obj.find("\"sim_time_s\":" + json_text(res.sim_time_s)), std::string::npos) << obj;
+        EXPECT_NE(obj.find("\"stiff_detected_eigen\":" + json_text(res.stiff_eigen)), std::string::npos) << obj;
+        // h|lambda| of the servo mode, h / T, is what the sweep varies: 2.5 and 5 (the servo
+        // pole dominates the ship's, about 0.2 1/s in this scenario).
+        EXPECT_NEAR(res.max_h_lambda, std::stod(h) / 0.01, 0.05 * std::stod(h) / 0.01) << m << " h " << h;
+        fired += res.stiff_eigen ? 1 : 0;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 8);
+  EXPECT_GE(fired, 2);  // rk4 at h = 0.05 s, both rates
+  EXPECT_EQ(js.find("{\"point\":", at), std::string::npos) << "more runs than the grid";
+  const std::string md = read(out / "sweep.md");
+  for (const char* part : {"### rk4", "### radau-iia-3", "| 0.05 | 50 |"})
+    EXPECT_NE(md.find(part), std::string::npos) << part;
+  fs::remove_all(out);
 }

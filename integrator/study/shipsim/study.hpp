@@ -54,6 +54,7 @@ struct MethodResult {
   double realtime_factor = 0;  // simulated / median wall time
   std::int64_t steps = 0, rejected_steps = 0, f_evals = 0, force_calls = 0, jacobian_evals = 0,
                lu_decompositions = 0, newton_iterations = 0;
+  std::int64_t unconverged_steps = 0;  // fixed-step implicit: stage iteration short of newton_tol
   double mean_convergence_rate = -1;  // paper eq. 38, -1 if the method has none
   double mean_step_wall_us = 0;       // wall time per accepted step [µs]
   bool capsized = false;
