@@ -2,7 +2,10 @@
 # The paper's two studies, regenerated: shipsim-study on scenarios/capsize.ini and
 # scenarios/beam_sea.ini (in-process and over the LCM network, REPEATS timed runs per method,
 # median reported; the capsize study also at h/2) and on scenarios/beam_sea_irregular.ini
-# (in-process, the first 100 s). Writes docs/RESULTS.md and the figures in docs/results/figures/.
+# (in-process, the first 100 s); then "Where the stiffness is" (issue 13) by bench/stiffness_study.sh
+# from the capsize study's runs (the spectrum, the h x T and added-mass-form sweeps, in process,
+# a few minutes). Writes docs/RESULTS.md, the figures in docs/results/figures/ and
+# docs/results/stiffness_capsize_*.json.
 #   bench/study.sh [REPEATS]    (REPEATS >= 3, default 3; binaries: $SHIPSIM_BIN_DIR, default
 #                               build/bin of this checkout)
 set -eu
@@ -38,6 +41,7 @@ elapsed=$(( $(date +%s) - start ))
 figures="$root/docs/results/figures"
 rm -rf "$figures"
 mkdir -p "$figures"
+SHIPSIM_BIN_DIR="$bin" "$root/bench/stiffness_study.sh" "$tmp/capsize" "$tmp/stiffness.md" "$figures" "$root/docs/results"
 for s in capsize beam_sea beam_sea_irregular; do
   cp "$tmp/$s"/figures/*.png "$figures/"
   # the run's provenance in the file itself (its paths are relative already: shipsim-study writes
@@ -68,5 +72,6 @@ EOF
     sed 's#](figures/#](results/figures/#g' "$tmp/$s/study.md"
     echo
   done
+  cat "$tmp/stiffness.md"
 } >"$out"
 echo "study.sh: wrote $out in ${elapsed} s"
