@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Work-precision benchmark: every adaptive stiff method (ours, CVODE BDF, two ARKODE DIRK tables)
+# Work-precision benchmark: every adaptive stiff method (ours, auto, CVODE BDF, two ARKODE DIRK tables)
 # over a ladder of tolerances on HIRES, VDPOL (mu = 1000, t = 2000), OREGO and the 1-DOF ship roll
 # (there also the explicit pairs, ARKODE Dormand-Prince and CVODE Adams); then our explicit
 # steppers against ARKODE ERKStep with the same tableau, per fixed step, on a cheap and an
@@ -35,6 +35,9 @@ load=$(cut -d' ' -f1-3 /proc/loadavg)
 rtols="1e-3,3.16e-4,1e-4,3.16e-5,1e-5,3.16e-6,1e-6,3.16e-7,1e-7,3.16e-8,1e-8,3.16e-9,1e-9,3.16e-10,1e-10"
 stiff="radau-iia-3,sdirk4,kaps-rentrop,scraton,gauss-legendre-2,dirk3,cvode-bdf"
 stiff+=",arkode:ARKODE_SDIRK_5_3_4,arkode:ARKODE_ARK548L2SA_DIRK_8_4_5"
+# auto: higham-hall switching to radau-iia-3 on the stiffness tests (integrator/auto_switching.cpp);
+# a row of every table, not one of "best of ours" (which compares single methods).
+stiff+=",auto"
 explicit="merson,higham-hall,dopri5,arkode:ARKODE_DORMAND_PRINCE_7_4_5,cvode-adams"
 # Work limits of one run: beyond them a case is reported as "limit" (and tighter tolerances of
 # that method are not tried).
@@ -110,7 +113,8 @@ mkdir -p "$(dirname "$out")"
   echo "log(f-evals)) interpolated linearly in log(error) between two consecutive tolerances whose errors"
   echo "bracket E, or the cost of any of its runs whose error is already <= E, whichever is cheapest (the"
   echo "same rule for every method, CVODE included). \"Best of ours\" is the cheapest of radau-iia-3,"
-  echo "sdirk4, kaps-rentrop, scraton, gauss-legendre-2 and dirk3 at E. The levels E are decades inside"
+  echo "sdirk4, kaps-rentrop, scraton, gauss-legendre-2 and dirk3 at E (auto, higham-hall switching to"
+  echo "radau-iia-3 on the stiffness tests, is a row of every table but not among them). The levels E are decades inside"
   echo "cvode-bdf's range of errors (at most 1e-2) that one of ours reaches: the loosest, a middle and the"
   echo "tightest, plus the project's target level where it qualifies, marked (target): the error CVODE"
   echo "(BDF, difference Jacobian) reached on HIRES (6e-6), VDPOL (2e-6) and OREGO (9e-7) in a measurement"
