@@ -51,8 +51,11 @@ bool is_position(int i) { return i < idx::nu; }
 
 // The radius R of a method's real stability interval [-R, 0] (../shared/reference/integrators.md:
 // rk4 and dopri5 from their stability polynomials, Merson table row 1, Higham-Hall section 2.2);
-// 0 for the implicit A-stable methods and those without one.
+// 0 for the implicit A-stable methods and those without one. auto steps with its explicit
+// method while the ship is not stiff (higham-hall, or E of auto:E/I), so that method's bound.
 double stability_radius(const std::string& method) {
+  if (method == "auto") return stability_radius("higham-hall");
+  if (method.rfind("auto:", 0) == 0) return stability_radius(method.substr(5, method.find('/') - 5));
   if (method == "rk4") return 2.785;
   if (method == "merson") return 3.5483;
   if (method == "dopri5") return 3.3066;

@@ -70,6 +70,10 @@ check "adaptive dopri5: no bound" bash -c "'$LOG' eigen '$TMP/adaptive/run.lcmlo
 "$BIN/shipsim-run" --scenario "$TMP/roll_decay.ini" --method dopri5 --set integrator.h=0.1 \
   --set integrator.t_end=2 --out "$TMP/fixed" -q > /dev/null 2>&1
 check "fixed dopri5, h = 0.1: bound 3.3066/0.1" bash -c "'$LOG' eigen '$TMP/fixed/run.lcmlog' --at 1 --json | grep -q '\"stability_bound\":33.06'"
+# auto steps with higham-hall while not stiff: its bound 4.3950/h (issue 13: the chosen method's).
+"$BIN/shipsim-run" --scenario "$TMP/roll_decay.ini" --method auto --set integrator.h=0.1 \
+  --set integrator.t_end=2 --out "$TMP/auto" -q > /dev/null 2>&1
+check "fixed auto, h = 0.1: higham-hall's bound 4.395/0.1" bash -c "'$LOG' eigen '$TMP/auto/run.lcmlog' --at 1 --json | grep -q '\"stability_bound\":43.9[45]'"
 
 # Bad input: one line, exit status 2, nothing on stdout.
 echo "not a log" > "$TMP/notalog.txt"
