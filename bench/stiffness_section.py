@@ -75,6 +75,7 @@ def main():
     ap.add_argument("--form", required=True)
     ap.add_argument("--figures", default="results/figures")
     ap.add_argument("--elapsed", type=int, default=0)
+    ap.add_argument("--out", help="write here (default stdout); nothing is written if a step fails")
     a = ap.parse_args()
     study = json.load(open(a.study))
     spec = json.load(open(a.spectrum))
@@ -377,7 +378,12 @@ def main():
              else "A spread like Table 2's (half of it or more) appears at " + best[1])
           + (", and no setting flags stiffness shortly before capsize." if not near else "."))
     w("")
-    sys.stdout.write("\n".join(out) + "\n")
+    text = "\n".join(out) + "\n"
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
 
 
 if __name__ == "__main__":

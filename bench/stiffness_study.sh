@@ -28,18 +28,30 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 start=$(date +%s)
 cd "$root"
+# A step that fails says why (its output is in $tmp, removed on exit).
+step() {  # NAME ERRFILE COMMAND...
+  local name=$1 err=$2
+  shift 2
+  if ! "$@"; then
+    echo "stiffness_study.sh: $name failed: $(tail -n 3 "$err" 2>/dev/null | tr '\n' ' ')" >&2
+    exit 1
+  fi
+}
 
 # The spectrum along the capsize run, every second (a state every output_dt, the Jacobian by
 # central differences: about 0.05 s each).
-"$bin/shipsim-log" eigen "$log" --every 1 --json --png "$tmp/capsize_eigen.png" > "$tmp/eigen.json" 2>"$tmp/eigen.err"
+step "shipsim-log eigen" "$tmp/eigen.err" bash -c '"$0" eigen "$1" --every 1 --json --png "$2/capsize_eigen.png" > "$2/eigen.json" 2> "$2/eigen.err"' \
+  "$bin/shipsim-log" "$log" "$tmp"
 # The steering gear against the step: T from the scenario's 1 s down to 0.01 s (its pole -1/T sets
 # h|lambda| = h/T), h from half the scenario's to twice it; the paper's Table 2 methods and rk4.
 methods="rk4,merson,higham-hall,gauss-legendre-2,radau-iia-3,sdirk4"
-"$bin/shipsim-study" --scenario scenarios/capsize.ini --methods "$methods" \
-  --sweep h=0.025,0.05,0.1 --sweep rudder.time_constant_s=0.01,0.1,1 --out "$tmp/hT" >/dev/null 2>"$tmp/hT.err"
+step "the h x T sweep" "$tmp/hT.err" bash -c '"$0" --scenario scenarios/capsize.ini --methods "$1" \
+  --sweep h=0.025,0.05,0.1 --sweep rudder.time_constant_s=0.01,0.1,1 --out "$2/hT" > /dev/null 2> "$2/hT.err"' \
+  "$bin/shipsim-study" "$methods" "$tmp"
 # The paper's eq. 17 read literally (coupled accelerations lagged) against the mass matrix.
-"$bin/shipsim-study" --scenario scenarios/capsize.ini --methods "$methods,scraton,kaps-rentrop" \
-  --sweep forces.added_mass_form=mass-matrix,lagged-rhs --out "$tmp/form" >/dev/null 2>"$tmp/form.err"
+step "the added-mass-form sweep" "$tmp/form.err" bash -c '"$0" --scenario scenarios/capsize.ini --methods "$1" \
+  --sweep forces.added_mass_form=mass-matrix,lagged-rhs --out "$2/form" > /dev/null 2> "$2/form.err"' \
+  "$bin/shipsim-study" "$methods,scraton,kaps-rentrop" "$tmp"
 elapsed=$(( $(date +%s) - start ))
 
 mkdir -p "$figures"
@@ -57,7 +69,7 @@ if [ -n "$json_dir" ]; then
   cp "$tmp/hT/sweep.json" "$json_dir/stiffness_capsize_hT.json"
   cp "$tmp/form/sweep.json" "$json_dir/stiffness_capsize_added_mass_form.json"
 fi
-python3 "$root/bench/stiffness_section.py" --study "$study_dir/study.json" --spectrum "$tmp/eigen_rel.json" \
+step "stiffness_section.py" /dev/null python3 "$root/bench/stiffness_section.py" --study "$study_dir/study.json" --spectrum "$tmp/eigen_rel.json" \
   --hT "$tmp/hT/sweep.json" --form "$tmp/form/sweep.json" --figures "results/figures" \
-  --elapsed "$elapsed" > "$out"
+  --elapsed "$elapsed" --out "$out"
 echo "stiffness_study.sh: wrote $out in ${elapsed} s" >&2

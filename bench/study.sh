@@ -41,7 +41,11 @@ elapsed=$(( $(date +%s) - start ))
 figures="$root/docs/results/figures"
 rm -rf "$figures"
 mkdir -p "$figures"
-SHIPSIM_BIN_DIR="$bin" "$root/bench/stiffness_study.sh" "$tmp/capsize" "$tmp/stiffness.md" "$figures" "$root/docs/results"
+# A failure here must not lose the studies above: RESULTS.md is written without the section, and
+# the script ends with status 1.
+stiffness_ok=1
+SHIPSIM_BIN_DIR="$bin" "$root/bench/stiffness_study.sh" "$tmp/capsize" "$tmp/stiffness.md" "$figures" \
+  "$root/docs/results" || stiffness_ok=0
 for s in capsize beam_sea beam_sea_irregular; do
   cp "$tmp/$s"/figures/*.png "$figures/"
   # the run's provenance in the file itself (its paths are relative already: shipsim-study writes
@@ -72,6 +76,10 @@ EOF
     sed 's#](figures/#](results/figures/#g' "$tmp/$s/study.md"
     echo
   done
-  cat "$tmp/stiffness.md"
+  if [ "$stiffness_ok" = 1 ]; then cat "$tmp/stiffness.md"; fi
 } >"$out"
 echo "study.sh: wrote $out in ${elapsed} s"
+if [ "$stiffness_ok" != 1 ]; then
+  echo "study.sh: the section 'Where the stiffness is' failed (above); RESULTS.md has the studies only" >&2
+  exit 1
+fi
