@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -112,9 +113,12 @@ EigenCase::EigenCase(const std::string& log) : log_(log) {
   wave::from_message(wave::to_message(wave::from_config(*config_), 0, 0), field);
   model_->set_wave_field(field);
   from_message(to_message(model_->properties(), 0), props_);
-  static const char* const kSignals[kStateSize + 1] = {
+  static const char* const kSignals[] = {
       "x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave_velocity",
       "roll_rate", "pitch_rate", "yaw_rate", "rudder", "rudder_cmd"};
+  // A state component added to ship_state.hpp needs its logged signal here (and a DOF group in
+  // group_of): without this a longer state would read a null name.
+  static_assert(std::size(kSignals) == kStateSize + 1, "one logged signal per state component, then rudder_cmd");
   std::vector<TimeSeries> sig;
   try {
     for (const char* n : kSignals) sig.push_back(read_signal(log, n));
