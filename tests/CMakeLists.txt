@@ -68,6 +68,8 @@ shipsim_net_test(run_matches_launch run_matches_launch.sh)
 # (every registry method, fixed and adaptive, twice each: about 130 s on 2 shared cores)
 set_tests_properties(run_matches_launch PROPERTIES TIMEOUT 600)
 shipsim_net_test(concurrent_launches concurrent_launches.sh)
+# A user's --lcm-url locks its force port too (issue 14).
+shipsim_net_test(user_url_lock user_url_lock.sh)
 shipsim_net_test(hull_killed hull_killed.sh)
 shipsim_net_test(bad_input bad_input.sh)
 shipsim_net_test(follow follow.sh)
