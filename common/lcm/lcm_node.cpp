@@ -1,6 +1,7 @@
 #include "lcm_node.hpp"
 
 #include <poll.h>
+#include <sched.h>
 
 #include <cerrno>
 #include <csignal>
@@ -29,7 +30,7 @@ double seconds_since(Clock::time_point t0) {
 }
 
 LcmNode::LcmNode(const std::string& url, std::string node_name, const std::string& force_url)
-    : lcm_(url), name_(std::move(node_name)), url_(url.empty() ? "(LCM default)" : url) {
+    : stages_(node_name), lcm_(url), name_(std::move(node_name)), url_(url.empty() ? "(LCM default)" : url) {
   if (!lcm_.good()) {
     throw std::runtime_error(
         "cannot start LCM on " + url_ +
@@ -43,6 +44,16 @@ LcmNode::LcmNode(const std::string& url, std::string node_name, const std::strin
                                " (is there a multicast route? ip link set lo up; ip route add "
                                "224.0.0.0/4 dev lo)");
     }
+  }
+  if (const char* us = std::getenv("SHIPSIM_SPIN_US"); us && *us) {
+    // Benchmarks compare against no spinning (bench/transport_bench.sh); not for normal runs.
+    char* end = nullptr;
+    const long v = std::strtol(us, &end, 10);
+    if (*end != '\0' || v < 0 || v > 100000) {
+      throw std::runtime_error(std::string("SHIPSIM_SPIN_US: '") + us +
+                               "' is not a number of microseconds 0..100000");
+    }
+    spin_override_ = std::chrono::microseconds(v);
   }
   if (const char* spec = std::getenv("SHIPSIM_TEST_DROP"); spec && *spec) {
     std::stringstream in(spec);
@@ -85,19 +96,36 @@ void LcmNode::trampoline(const lcm::ReceiveBuffer* rb, const std::string&, Sub* 
 }
 
 int LcmNode::handle_once(int timeout_ms) {
+  // Wait on both buses (or the one), then dispatch one message from each that has one (force
+  // first: it is the hot path). handle() does not block on a bus whose descriptor is readable.
+  pollfd fds[2] = {{lcm_.getFileno(), POLLIN, 0}, {-1, POLLIN, 0}};
+  lcm::LCM* bus[2] = {&lcm_, nullptr};
+  nfds_t n = 1;
+  if (force_lcm_) {
+    fds[1] = fds[0];
+    bus[1] = bus[0];
+    fds[0] = {force_lcm_->getFileno(), POLLIN, 0};
+    bus[0] = force_lcm_.get();
+    n = 2;
+  }
   int rc = 0;
-  if (!force_lcm_) {
-    rc = lcm_.handleTimeout(timeout_ms);
-  } else {
-    // Two buses: wait on both, then dispatch one message from each that has one (force first: it
-    // is the hot path). handle() does not block on a bus whose descriptor is readable.
-    pollfd fds[2] = {{force_lcm_->getFileno(), POLLIN, 0}, {lcm_.getFileno(), POLLIN, 0}};
-    rc = ::poll(fds, 2, timeout_ms);
-    if (rc > 0) {
-      rc = 0;
-      if ((fds[0].revents & POLLIN) != 0 && force_lcm_->handle() == 0) ++rc;
-      if ((fds[1].revents & POLLIN) != 0 && lcm_.handle() == 0) ++rc;
-      if ((fds[0].revents | fds[1].revents) & (POLLERR | POLLHUP | POLLNVAL)) rc = -1;
+  if (timeout_ms > 0 && spin_ > Clock::duration::zero()) {
+    // Busy-poll briefly before sleeping: an answer due within the spin is picked up without the
+    // scheduler's wake-up of this thread (docs/results/transport.md, "Where a network round trip's
+    // time goes"). sched_yield lets LCM's receive thread, which must run first, have this core.
+    const auto until = Clock::now() + spin_;
+    while ((rc = ::poll(fds, n, 0)) == 0 && Clock::now() < until && !stop_requested()) {
+      sched_yield();
+    }
+  }
+  if (rc == 0) rc = ::poll(fds, n, timeout_ms);
+  if (rc > 0) {
+    rc = 0;
+    for (nfds_t i = 0; i < n; ++i) {
+      if ((fds[i].revents & POLLIN) != 0 && bus[i]->handle() == 0) ++rc;
+    }
+    for (nfds_t i = 0; i < n; ++i) {
+      if (fds[i].revents & (POLLERR | POLLHUP | POLLNVAL)) rc = -1;
     }
   }
   // A signal interrupts the wait (EINTR); that is a stop, or a spurious wake-up, not a failure.

@@ -20,6 +20,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "stage_times.hpp"
 #include "wire_check.hpp"
 
 namespace shipsim {
@@ -60,7 +61,10 @@ class LcmNode {
                  int queue_capacity = 1000) {
     auto sub = std::make_unique<Sub>();
     sub->node = this;
-    sub->decode_and_call = [this, ch, handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+    std::vector<float>* decode_time = stages_.stage("decode " + ch);
+    sub->decode_and_call = [this, ch, decode_time,
+                            handler = std::move(handler)](const lcm::ReceiveBuffer* rb) {
+      const auto t0 = decode_time ? Clock::now() : Clock::time_point{};
       const wire::Verdict v = wire::check<Msg>(rb->data, rb->data_size);
       if (v != wire::Verdict::kOk) {
         reject(ch, wire::to_string(v));
@@ -71,6 +75,7 @@ class LcmNode {
         reject(ch, "failed to decode");  // the wire check should have caught it
         return;
       }
+      if (decode_time) StageTimes::add(decode_time, t0, Clock::now());
       handler(msg);
     };
     sub->lcm = &lcm_for(ch);
@@ -121,6 +126,13 @@ class LcmNode {
   // non-blocking look at the replies). Rethrows an exception raised inside a handler.
   int poll();
 
+  // Busy-poll for up to `spin` before a wait blocks (0: never, the default). For a node whose
+  // answer or next request usually comes within microseconds (the force round trip's two ends);
+  // $SHIPSIM_SPIN_US overrides it (benchmarks).
+  void set_spin(std::chrono::microseconds spin) {
+    spin_ = spin_override_.count() >= 0 ? spin_override_ : spin;
+  }
+
   // Messages that failed the wire check (wrong fingerprint, truncated, bad length, ...) or that a
   // handler rejected (`reject(channel, reason)`: non-finite numbers, impossible batch sizes).
   std::int64_t garbage() const { return garbage_; }
@@ -143,6 +155,9 @@ class LcmNode {
   const std::string& name() const { return name_; }
   const std::string& url() const { return url_; }
   bool on_two_buses() const { return force_lcm_ != nullptr; }
+  // The node's stage timing ($SHIPSIM_STAGE_TIMES; off by default): the wire check and decode of
+  // every typed subscription are timed as "decode CHANNEL".
+  StageTimes& stages() { return stages_; }
 
   static constexpr std::size_t kMaxMessageBytes = wire::kMaxMessageBytes;
 
@@ -163,6 +178,7 @@ class LcmNode {
     return force_lcm_ && is_force_channel(ch) ? *force_lcm_ : lcm_;
   }
 
+  StageTimes stages_;  // first: written out after the subscriptions are gone
   lcm::LCM lcm_;
   std::unique_ptr<lcm::LCM> force_lcm_;  // the force bus, when it is not the main one
   std::string force_url_;
@@ -170,6 +186,8 @@ class LcmNode {
   std::string url_;
   std::vector<std::unique_ptr<Sub>> subs_;
   std::vector<std::uint8_t> buffer_;
+  Clock::duration spin_{};
+  std::chrono::microseconds spin_override_{-1};  // $SHIPSIM_SPIN_US, or -1
   std::exception_ptr pending_;
   std::int64_t garbage_ = 0;
   std::map<std::string, std::map<std::string, std::int64_t>> rejected_;

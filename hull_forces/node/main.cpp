@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
     install_stop_handlers();
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "hull_forces", cl.force_lcm_url);
+    // The integrator's next request usually follows a reply within microseconds (one step of its
+    // arithmetic): spin that long rather than sleep and be woken (docs/results/transport.md).
+    node.set_spin(std::chrono::microseconds(100));
 
     std::int64_t field_id = -1;
     bool have_field = false;
@@ -92,6 +95,8 @@ int main(int argc, char** argv) {
     StateVector y;
     hull::Breakdown breakdown;
     force_reply_t bad{};
+    std::vector<float>* t_compute = node.stages().stage("hull: evaluate forces");
+    std::vector<float>* t_send = node.stages().stage("hull: encode and send reply");
     node.subscribe<force_request_t>(channel::kForceRequest, [&](const force_request_t& r) {
       if (const Invalid inv = validate(r); !inv.reason.empty()) {
         node.reject(channel::kForceRequest, inv.reason);
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
       }
       if (r.request_id < c.request_id) return;  // stale
       served = true;
+      const auto t0 = t_compute ? Clock::now() : Clock::time_point{};
       force_reply_t& rep = c.reply;
       rep = force_reply_t{};
       rep.utime = r.utime;
@@ -154,7 +160,12 @@ int main(int argc, char** argv) {
         }
       }
       c.request_id = r.request_id;
+      const auto t1 = t_compute ? Clock::now() : Clock::time_point{};
       node.publish(channel::kForceReply, rep);
+      if (t_compute) {
+        StageTimes::add(t_compute, t0, t1);
+        StageTimes::add(t_send, t1, Clock::now());
+      }
     });
     node.subscribe<event_t>(channel::kEvent, [&](const event_t& e) { done |= e.ends_run != 0; });
 

@@ -31,6 +31,9 @@ namespace {
 
 using namespace shipsim;
 
+// Busy-poll before a wait blocks [µs] (LcmNode::set_spin), in the integrator and the hull.
+constexpr int kSpinUs = 100;
+
 struct Timing {
   double retry_s, timeout_s;
 };
@@ -54,8 +57,15 @@ class LcmForceClient final : public ForceSource {
       }
       reply_ = r;
       have_reply_ = true;
+      if (t_unpack_) t_replied_ = Clock::now();
     });
     request_.client_id = client_id_;
+    StageTimes& st = node_.stages();
+    t_pack_ = st.stage("integrator: pack request");
+    t_send_ = st.stage("integrator: encode and send request");
+    t_wait_ = st.stage("integrator: wait for reply");
+    t_unpack_ = st.stage("integrator: unpack reply");
+    t_between_ = st.stage("integrator: between round trips");
   }
   void set_seq(std::int64_t seq) { seq_ = seq; }
 
@@ -96,6 +106,9 @@ class LcmForceClient final : public ForceSource {
       return;
     }
     ++calls_;
+    const bool timed = t_pack_ != nullptr;
+    const auto ta = timed ? Clock::now() : Clock::time_point{};
+    if (timed && last_end_ != Clock::time_point{}) StageTimes::add(t_between_, last_end_, ta);
     request_.utime = to_utime(t[0]);
     request_.seq = seq_;
     request_.request_id = ++last_id_;
@@ -111,9 +124,16 @@ class LcmForceClient final : public ForceSource {
     pending_n_ = n;
     have_reply_ = false;
     const auto t0 = Clock::now();
+    StageTimes::add(t_pack_, ta, t0);
+    bool first = true;
     while (true) {
       node_.publish(channel::kForceRequest, request_);
-      if (node_.wait_until([this] { return have_reply_; }, timing_.retry_s)) break;
+      const auto t_sent = timed ? Clock::now() : Clock::time_point{};
+      if (first) StageTimes::add(t_send_, t0, t_sent);
+      const bool answered = node_.wait_until([this] { return have_reply_; }, timing_.retry_s);
+      if (first && answered) StageTimes::add(t_wait_, t_sent, Clock::now());
+      first = false;
+      if (answered) break;
       if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
       if (seconds_since(t0) >= timing_.timeout_s) {
         throw NodeError("hull_forces",
@@ -135,6 +155,10 @@ class LcmForceClient final : public ForceSource {
     }
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < 6; ++j) F(j, i) = reply_.force[static_cast<size_t>(i)][static_cast<size_t>(j)];
+    if (timed) {
+      last_end_ = Clock::now();
+      StageTimes::add(t_unpack_, t_replied_, last_end_);
+    }
   }
 
   LcmNode& node_;
@@ -145,6 +169,10 @@ class LcmForceClient final : public ForceSource {
   std::int64_t last_id_ = 0, pending_ = -1, seq_ = 0;
   std::int32_t pending_n_ = 0;
   bool have_reply_ = false;
+  // Stage timing ($SHIPSIM_STAGE_TIMES): null when off.
+  std::vector<float>*t_pack_ = nullptr, *t_send_ = nullptr, *t_wait_ = nullptr, *t_unpack_ = nullptr,
+                     *t_between_ = nullptr;
+  Clock::time_point last_end_{}, t_replied_{};
 };
 
 // RudderSource over LCM: the STATE just published is answered by RUDDER_CMD with its seq; on
@@ -170,6 +198,7 @@ class LcmRudderClient final : public RudderSource {
       cmd_ = c.rudder_cmd_rad;
       answered_ = true;
     });
+    t_rudder_ = node_.stages().stage("integrator: wait for rudder command");
   }
   double command(const StateSample& s) override {
     forces_.set_seq(s.seq);
@@ -187,6 +216,7 @@ class LcmRudderClient final : public RudderSource {
       }
       node_.publish(channel::kState, msg);
     }
+    if (t_rudder_) StageTimes::add(t_rudder_, t0, Clock::now());
     return cmd_;
   }
 
@@ -248,6 +278,7 @@ class LcmRudderClient final : public RudderSource {
   std::int64_t waiting_for_ = -1;
   double cmd_ = 0;
   bool answered_ = false;
+  std::vector<float>* t_rudder_ = nullptr;  // $SHIPSIM_STAGE_TIMES
   std::int64_t held_seq_ = -1;        // real time: seq of the answer held now
   std::map<std::int64_t, double> answers_;  // real time: answers not older than the held one
   std::deque<std::pair<std::int64_t, Clock::time_point>> unanswered_;  // real time: (seq, sent)
@@ -268,6 +299,9 @@ int main(int argc, char** argv) {
     const Timing timing{cl.config.number("run.rpc_retry_s"), cl.config.number("run.node_timeout_s")};
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "integrator", cl.force_lcm_url);
+    // The reply comes one force evaluation and one wire round trip later (tens of µs): spin
+    // that long rather than sleep and be woken (docs/results/transport.md).
+    node.set_spin(std::chrono::microseconds(kSpinUs));
 
     HullProperties props;
     bool have_props = false;
