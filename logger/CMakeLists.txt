@@ -15,8 +15,9 @@ target_include_directories(shipsim-log PRIVATE ${PROJECT_SOURCE_DIR}/integrator/
 target_link_libraries(shipsim-log PRIVATE shipsim_logger shipsim_lcm shipsim_integrator shipsim_hull
   shipsim_wave shipsim_autopilot shipsim_warnings)
 
-# shipsim_recorder: the writer thread of shipsim-record (LCM's event-log API, no network).
-add_library(shipsim_recorder recorder.cpp)
+# shipsim_recorder: the writer thread of shipsim-record (LCM's event-log API) and the udpm tap it
+# reads a bus with (udpm_tap.hpp: plain sockets, never woken per message).
+add_library(shipsim_recorder recorder.cpp udpm_tap.cpp)
 target_include_directories(shipsim_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(shipsim_recorder PUBLIC LCM::lcm Threads::Threads PRIVATE shipsim_warnings)

@@ -5,6 +5,9 @@
 // is unbounded (capacity 0, lcm.h), the socket buffer is as large as the kernel allows
 // (recv_buf_size), and writing happens on a thread of its own (recorder.hpp).
 #include <algorithm>
+#include <chrono>
+#include <memory>
+#include <thread>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -16,6 +19,7 @@
 
 #include "lcm_node.hpp"
 #include "shipsim/recorder.hpp"
+#include "shipsim/udpm_tap.hpp"
 
 namespace po = boost::program_options;
 
@@ -53,6 +57,9 @@ struct Recorder {
 void on_message(const lcm::ReceiveBuffer* rb, const std::string& channel, Recorder* rec) {
   rec->writer->push(channel, rb->data, rb->data_size, rb->recv_utime);
 }
+
+int finish(shipsim::logs::ThreadedLogWriter& writer, const std::string& out, bool json);
+int record_udpm(const std::string& url, long recv_buf, const std::string& out, int flush_ms, bool json);
 
 }  // namespace
 
@@ -100,6 +107,12 @@ int main(int argc, char** argv) {
   url = with_receive_buffer(url, recv_buf);
 
   shipsim::install_stop_handlers();
+  {
+    std::string group;
+    int port = 0;
+    long rb = recv_buf;
+    if (shipsim::logs::UdpmTap::parse(url, group, port, rb)) return record_udpm(url, rb, out, flush_ms, vm.count("json") > 0);
+  }
   lcm::LCM lcm(url);
   if (!lcm.good()) {
     std::cerr << kProgram << ": cannot start LCM on " << url << "\n";
@@ -117,9 +130,15 @@ int main(int argc, char** argv) {
   while (lcm.handleTimeout(50) > 0) {
   }
   lcm.unsubscribe(sub);
+  return finish(writer, out, vm.count("json") > 0);
+}
+
+namespace {
+
+int finish(shipsim::logs::ThreadedLogWriter& writer, const std::string& out, bool json) {
   writer.close();
   const auto s = writer.stats();
-  if (vm.count("json")) {
+  if (json) {
     std::cout << "{\"received\":" << s.received << ",\"written\":" << s.written
               << ",\"write_errors\":" << s.write_errors << ",\"max_backlog\":" << s.max_backlog << "}\n";
   }
@@ -129,3 +148,43 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+// A udpm bus through a tap (udpm_tap.hpp): drained every kDrainMs, never woken per message.
+int record_udpm(const std::string& url, long recv_buf, const std::string& out, int flush_ms, bool json) {
+  constexpr auto kDrain = std::chrono::milliseconds(5);
+  std::unique_ptr<shipsim::logs::UdpmTap> tap;
+  try {
+    tap = std::make_unique<shipsim::logs::UdpmTap>(url, recv_buf);
+  } catch (const std::exception& e) {
+    std::cerr << kProgram << ": " << e.what() << "\n";
+    return 1;
+  }
+  // The file appears only once the socket has joined the group: the launcher waits for it.
+  shipsim::logs::ThreadedLogWriter writer(out, flush_ms);
+  const shipsim::logs::UdpmTap::Sink sink = [&](const std::string& ch, const std::uint8_t* d,
+                                                std::size_t n, std::int64_t utime) {
+    writer.push(ch, d, n, utime);
+  };
+  try {
+    while (!shipsim::stop_requested()) {
+      tap->drain(sink);
+      std::this_thread::sleep_for(kDrain);
+    }
+    // Everything the kernel already holds is still written: drain until 50 ms of silence.
+    for (int quiet = 0; quiet < 10;) {
+      quiet = tap->drain(sink) > 0 ? 0 : quiet + 1;
+      std::this_thread::sleep_for(kDrain);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << kProgram << ": " << url << ": " << e.what() << "\n";
+    finish(writer, out, json);
+    return 1;
+  }
+  if (tap->foreign() > 0) {
+    std::cerr << kProgram << ": warning: " << tap->foreign() << " datagrams on " << url
+              << " were not LCM messages (dropped)\n";
+  }
+  return finish(writer, out, json);
+}
+
+}  // namespace

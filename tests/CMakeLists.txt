@@ -46,6 +46,10 @@ target_include_directories(autopilot_test PRIVATE ${PROJECT_SOURCE_DIR}/integrat
 shipsim_unit_test(log_test unit/log_test.cpp)
 target_link_libraries(log_test PRIVATE shipsim_logger)
 
+# The recorder's udpm tap: LCM's datagram formats, fragments and foreign datagrams (issue 14).
+shipsim_unit_test(udpm_tap_test unit/udpm_tap_test.cpp)
+target_link_libraries(udpm_tap_test PRIVATE shipsim_recorder)
+
 # The browser view's data and page (viewer/).
 shipsim_unit_test(view_data_test unit/view_data_test.cpp)
 target_link_libraries(view_data_test PRIVATE shipsim_viewer)
@@ -64,6 +68,8 @@ endfunction()
 shipsim_net_test(launch_default launch_default.sh)
 # Three launches beside a CPU hog and a disk writer lose no message (issue 14).
 shipsim_net_test(loaded_loss loaded_loss.sh)
+# shipsim-record's udpm tap records what LCM delivers, without a wake-up per message (issue 14).
+shipsim_net_test(record_tap record_tap.sh)
 shipsim_net_test(run_matches_launch run_matches_launch.sh)
 # (every registry method, fixed and adaptive, twice each: about 130 s on 2 shared cores)
 set_tests_properties(run_matches_launch PROPERTIES TIMEOUT 600)

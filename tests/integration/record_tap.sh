@@ -1,0 +1,48 @@
+# shipsim-record reads a udpm bus through its tap (logger/udpm_tap.hpp): it records exactly what
+# LCM's own receiver delivers (lcm-logger beside it on the same bus: the same events, channels,
+# payloads and receive times, the hull geometry's fragmented messages included), and it is not
+# woken per message: over 2000 round trips of shipsim-lcm-rtt (4000 messages) its threads switch
+# fewer than 1000 times (LCM's receiver: about 3 switches per message, 12000 measured; the tap:
+# about 200, one per 5 ms drain).
+. "$(dirname "$0")/lib.sh"
+scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
+port=$(( 20000 + RANDOM % 40000 ))
+url="udpm://239.255.76.67:$port?ttl=0"
+
+lcm-logger --lcm-url="$url" -f -q "$TMP/lcm-logger.lcmlog" 2> /dev/null &
+logger=$!
+for _ in $(seq 1 100); do [ -f "$TMP/lcm-logger.lcmlog" ] && break; sleep 0.02; done
+"$LAUNCH" --scenario "$TMP/default.ini" --set integrator.t_end=20 --lcm-url "$url" --out "$TMP/run" > /dev/null 2> "$TMP/launch.err"
+check "launch: exit 0 ($(cat "$TMP/launch.err"))" [ $? = 0 ]
+sleep 0.3
+kill -INT $logger; wait $logger
+events() {  # channel and payload of every event, one hex line each (receive times apart)
+  python3 - "$1" <<'PY'
+import struct, sys
+b = open(sys.argv[1], 'rb').read(); i = 0
+while i + 28 <= len(b):
+    magic, n, t, cl, dl = struct.unpack('>IqqII', b[i:i + 28])
+    print(b[i + 28:i + 28 + cl].decode(), b[i + 28 + cl:i + 28 + cl + dl].hex(), t)
+    i += 28 + cl + dl
+PY
+}
+events "$TMP/run/run.lcmlog" > "$TMP/tap.txt"
+events "$TMP/lcm-logger.lcmlog" > "$TMP/lcm.txt"
+check "the tap recorded $(wc -l < "$TMP/tap.txt") events, lcm-logger $(wc -l < "$TMP/lcm.txt")" \
+  [ "$(wc -l < "$TMP/tap.txt")" = "$(wc -l < "$TMP/lcm.txt")" ]
+check "same channels and payloads in the same order" \
+  cmp -s <(cut -d' ' -f1,2 "$TMP/tap.txt") <(cut -d' ' -f1,2 "$TMP/lcm.txt")
+check "same receive times (both the kernel's SO_TIMESTAMP)" cmp -s "$TMP/tap.txt" "$TMP/lcm.txt"
+check "fragmented messages among them (hull geometry)" grep -q '^SHIPSIM_HULL_GEOMETRY ' "$TMP/tap.txt"
+
+url2="udpm://239.255.76.67:$((port + 7))?ttl=0"
+"$BIN/shipsim-record" --lcm-url "$url2" "$TMP/rtt.lcmlog" &
+rec=$!
+for _ in $(seq 1 100); do [ -f "$TMP/rtt.lcmlog" ] && break; sleep 0.02; done
+switches() { cat /proc/"$1"/task/*/status | awk '/ctxt_switches/ { s += $2 } END { print s }'; }
+before=$(switches $rec)
+"$BIN/shipsim-lcm-rtt" --lcm-url "$url2" --size 126 --count 2000 --json > "$TMP/rtt.json"
+during=$(( $(switches $rec) - before ))
+kill -INT $rec; wait $rec
+check "recorder not woken per message: $during context switches for 4000 messages (< 1000)" [ "$during" -lt 1000 ]
+finish
