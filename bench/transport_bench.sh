@@ -135,14 +135,18 @@ for m in "${methods[@]}"; do
     stage_rows+=$(awk -v m="$m" -v s="$st" -v a="$(stage_median "$m" "$node" "$st")" \
       -v b="$(stage_per_rt "$m" "$node" "$st")" 'BEGIN { printf "| %s | %s | %.1f | %.1f |", m, s, a, b }')$'\n'
   done
-  wait_rt=$(stage_per_rt "$m" integrator "integrator: wait for reply")
+  # The request's send and the wait together: the hull, woken by the send, may preempt the
+  # integrator inside it. The hull's own send is part of the wire (its reply's transfer), as the
+  # pong's is in the bare round trip.
+  wait_rt=$(awk -v a="$(stage_per_rt "$m" integrator "integrator: wait for reply")" \
+    -v b="$(stage_per_rt "$m" integrator "integrator: encode and send request")" 'BEGIN { print a + b }')
   hull_rt=0
-  for st in "decode SHIPSIM_FORCE_REQUEST" "hull: evaluate forces" "hull: encode and send reply"; do
+  for st in "decode SHIPSIM_FORCE_REQUEST" "hull: evaluate forces"; do
     hull_rt=$(awk -v a="$hull_rt" -v b="$(stage_per_rt "$m" hull_forces "$st")" 'BEGIN { print a + b }')
   done
   dec_rt=$(stage_per_rt "$m" integrator "decode SHIPSIM_FORCE_REPLY")
   stage_rows+=$(awk -v m="$m" -v w="$wait_rt" -v h="$hull_rt" -v d="$dec_rt" -v n="$(median < "$tmp/$m.net_us")" \
-    'BEGIN { printf "| %s | **the wire: wait for reply - hull stages - reply decode** | | **%.1f** |\n| %s | (wall time per round trip) | | %.1f |", m, w - h - d, m, n }')$'\n'
+    'BEGIN { printf "| %s | **the wire: send and wait - the hull'"'"'s decode and evaluation - the reply'"'"'s decode** | | **%.1f** |\n| %s | (wall time per round trip) | | %.1f |", m, w - h - d, m, n }')$'\n'
   wire[$m]=$(awk -v w="$wait_rt" -v h="$hull_rt" -v d="$dec_rt" 'BEGIN { print w - h - d }')
 done
 
@@ -187,9 +191,11 @@ mkdir -p "$(dirname "$out")"
   echo "Stage timing (\\`SHIPSIM_STAGE_TIMES\\`, common/lcm/stage_times.hpp) of the two-bus runs: each"
   echo "stage's median duration, and its total over the run divided by the run's force round trips"
   echo "(medians over the $repeats runs), so the integrator's stages add up to the wall time per round"
-  echo "trip. The hull's stages and the reply's decode happen inside the integrator's wait; the rest of"
-  echo "that wait is the wire: two LCM transfers with the wake-ups of both ends, which is what the bare"
-  echo "round trip measures ($rtt_force µs here)."
+  echo "trip. The hull's decode and evaluation and the reply's decode happen while the integrator sends"
+  echo "(the woken hull may preempt it there) or waits; the rest of that time is the wire: two LCM"
+  echo "transfers (both sends included) with the wake-ups of both ends, which is what the bare round trip"
+  echo "measures ($rtt_force µs here). The integrator's stages between round trips include its waits for"
+  echo "the autopilot's rudder command (one per output state, shown apart)."
   echo
   echo "| method | stage | median [µs] | per force round trip [µs] |"
   echo "|---|---|---|---|"

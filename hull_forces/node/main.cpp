@@ -66,9 +66,9 @@ int main(int argc, char** argv) {
     install_stop_handlers();
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "hull_forces", cl.force_lcm_url);
-    // The integrator's next request usually follows a reply within microseconds (one step of its
-    // arithmetic): spin that long rather than sleep and be woken (docs/results/transport.md).
-    node.set_spin(std::chrono::microseconds(100));
+    // The integrator's next request usually follows a reply within microseconds; spinning for it
+    // is off, as in the integrator (kSpinUs there), unless $SHIPSIM_SPIN_US asks.
+    node.set_spin(std::chrono::microseconds(0));
 
     std::int64_t field_id = -1;
     bool have_field = false;

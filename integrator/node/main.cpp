@@ -31,8 +31,10 @@ namespace {
 
 using namespace shipsim;
 
-// Busy-poll before a wait blocks [µs] (LcmNode::set_spin), in the integrator and the hull.
-constexpr int kSpinUs = 100;
+// Busy-poll before a wait blocks [µs] (LcmNode::set_spin), in the integrator and the hull: off.
+// On 2 shared cores a spinning end takes the CPU its peer needs (issue 14 measured the capsize run
+// 1.6-2.2x slower with 100 µs); $SHIPSIM_SPIN_US turns it on where cores are to spare.
+constexpr int kSpinUs = 0;
 
 struct Timing {
   double retry_s, timeout_s;
@@ -299,8 +301,7 @@ int main(int argc, char** argv) {
     const Timing timing{cl.config.number("run.rpc_retry_s"), cl.config.number("run.node_timeout_s")};
     const double startup = cl.config.number("run.startup_timeout_s");
     LcmNode node(cl.lcm_url, "integrator", cl.force_lcm_url);
-    // The reply comes one force evaluation and one wire round trip later (tens of µs): spin
-    // that long rather than sleep and be woken (docs/results/transport.md).
+    // The reply comes one force evaluation and one wire round trip later (tens of µs).
     node.set_spin(std::chrono::microseconds(kSpinUs));
 
     HullProperties props;
