@@ -43,7 +43,7 @@ event_size() {  # event_size LOG CHANNEL
 }
 
 methods=(merson rk4 radau-iia-3)
-declare -A wire
+declare -A wire eval_rt
 method_sets() {  # the --set arguments of one method
   case "$1" in
     merson) echo "--method merson --set integrator.h=0.01" ;;
@@ -56,6 +56,7 @@ method_sets() {  # the --set arguments of one method
 # that all see the same machine load.
 for m in "${methods[@]}"; do
   for col in net one run; do : > "$tmp/$m.${col}_us"; : > "$tmp/$m.${col}_rt"; done
+  : >> "$tmp/rtt_interleaved"
   for i in $(seq 1 "$repeats"); do
     # The two-bus run records its stages (common/lcm/stage_times.hpp: a clock read at each
     # boundary, about 0.1 µs per round trip in all) into $tmp/$m.stages$i/stages_<node>.json.
@@ -69,6 +70,17 @@ for m in "${methods[@]}"; do
       --lcm-url 'udpm://239.255.76.67:65535?ttl=0' > /dev/null 2>&1
     # shellcheck disable=SC2046
     "$bin/shipsim-run" --config "$scenario" $(method_sets "$m") --out "$tmp/$m.run$i" > /dev/null
+    # The bare round trip at the force messages' size, interleaved with the runs, so that the
+    # ratios compare figures taken under the same load (the table of sizes below is measured after).
+    if [ -z "${force_size:-}" ]; then
+      req=$(event_size "$tmp/$m.launch$i/force.lcmlog" SHIPSIM_FORCE_REQUEST)
+      rep=$(event_size "$tmp/$m.launch$i/force.lcmlog" SHIPSIM_FORCE_REPLY)
+      [ -n "$req" ] && [ -n "$rep" ] || { echo "transport_bench: no force messages in $tmp/$m.launch$i/force.lcmlog" >&2; exit 1; }
+      force_size=$(( (req + rep + 1) / 2 ))
+      [ "$force_size" -lt 8 ] && force_size=8
+    fi
+    "$bin/shipsim-lcm-rtt" --size "$force_size" --count 2000 --json > "$tmp/rtt.json"
+    num median_us "$tmp/rtt.json" >> "$tmp/rtt_interleaved"
     for k in launch onebus run; do
       s="$tmp/$m.$k$i/summary.json"
       w=$(num wall_s "$s"); c=$(num force_round_trips "$s")
@@ -83,11 +95,7 @@ done
 
 # The force messages' size, from a log of the network run: the round trip carries a request one way
 # and a reply the other; the bare round trip is timed at their mean size.
-req=$(event_size "$tmp/merson.launch1/force.lcmlog" SHIPSIM_FORCE_REQUEST)  # the force bus's log
-rep=$(event_size "$tmp/merson.launch1/force.lcmlog" SHIPSIM_FORCE_REPLY)
-force_size=$(( (req + rep + 1) / 2 ))
-[ -n "$req" ] && [ -n "$rep" ] || { echo "transport_bench: no force messages in $tmp/merson.launch1/force.lcmlog" >&2; exit 1; }
-[ "$force_size" -lt 8 ] && force_size=8
+# (req, rep and force_size: from the first two-bus run's force.lcmlog, above)
 
 rtt_rows=""
 for size in "$force_size" 200 2000 20000; do
@@ -98,7 +106,7 @@ for size in "$force_size" 200 2000 20000; do
     num p99_us "$tmp/rtt.json" >> "$tmp/p99"
   done
   label=$size
-  [ "$size" = "$force_size" ] && { label="$size (force messages)"; rtt_force=$(median < "$tmp/med"); }
+  [ "$size" = "$force_size" ] && label="$size (force messages)"
   rtt_rows+=$(awk -v s="$label" -v m="$(median < "$tmp/med")" -v p="$(median < "$tmp/p99")" \
     'BEGIN { printf "| %s | %.1f | %.1f |", s, m, p }')$'\n'
 done
@@ -107,6 +115,7 @@ done
 # (count x mean, per force round trip of the run; medians over the repeats), and what is left of
 # the integrator's wait for a reply once the hull's own stages are taken out: the wire (two LCM
 # transfers with their wake-ups, what the bare round trip measures).
+rtt_force=$(median < "$tmp/rtt_interleaved")  # the ratios' denominator
 stage_per_rt() {  # stage_per_rt METHOD NODE STAGE: median over runs of count*mean/force round trips
   local i
   for i in $(seq 1 "$repeats"); do
@@ -148,6 +157,7 @@ for m in "${methods[@]}"; do
   stage_rows+=$(awk -v m="$m" -v w="$wait_rt" -v h="$hull_rt" -v d="$dec_rt" -v n="$(median < "$tmp/$m.net_us")" \
     'BEGIN { printf "| %s | **the wire: send and wait - the hull'"'"'s decode and evaluation - the reply'"'"'s decode** | | **%.1f** |\n| %s | (wall time per round trip) | | %.1f |", m, w - h - d, m, n }')$'\n'
   wire[$m]=$(awk -v w="$wait_rt" -v h="$hull_rt" -v d="$dec_rt" 'BEGIN { print w - h - d }')
+  eval_rt[$m]=$hull_rt
 done
 
 out="$root/docs/results/transport.md"
@@ -170,6 +180,9 @@ mkdir -p "$(dirname "$out")"
   echo
   echo "## Capsize scenario (\`scenarios/capsize.ini\`), per force round trip"
   echo
+  echo "The ratios divide by the bare round trip at the force messages' size measured between the runs"
+  echo "(one after every repeat of every method, $(wc -l < "$tmp/rtt_interleaved") in all): median $(printf %.1f "$rtt_force") µs."
+  echo
   echo "Wall time of the integration (first state to last) divided by the run's force round trips"
   echo "(batched calls); merson at h = 0.01 s, the others at the scenario's h."
   echo
@@ -188,13 +201,13 @@ mkdir -p "$(dirname "$out")"
   echo
   echo "## Where a network round trip's time goes (two buses)"
   echo
-  echo "Stage timing (\\`SHIPSIM_STAGE_TIMES\\`, common/lcm/stage_times.hpp) of the two-bus runs: each"
+  echo "Stage timing (\`SHIPSIM_STAGE_TIMES\`, common/lcm/stage_times.hpp) of the two-bus runs: each"
   echo "stage's median duration, and its total over the run divided by the run's force round trips"
   echo "(medians over the $repeats runs), so the integrator's stages add up to the wall time per round"
   echo "trip. The hull's decode and evaluation and the reply's decode happen while the integrator sends"
   echo "(the woken hull may preempt it there) or waits; the rest of that time is the wire: two LCM"
   echo "transfers (both sends included) with the wake-ups of both ends, which is what the bare round trip"
-  echo "measures ($rtt_force µs here). The integrator's stages between round trips include its waits for"
+  echo "measures ($(printf %.1f "$rtt_force") µs here). The integrator's stages between round trips include its waits for"
   echo "the autopilot's rudder command (one per output state, shown apart)."
   echo
   echo "| method | stage | median [µs] | per force round trip [µs] |"
@@ -202,8 +215,17 @@ mkdir -p "$(dirname "$out")"
   printf '%s' "$stage_rows"
   echo
   for m in "${methods[@]}"; do
-    awk -v m="$m" -v w="${wire[$m]}" -v b="$rtt_force" 'BEGIN { printf "%s: the wire %.1f µs per round trip = %.2f x the bare round trip.\n", m, w, w / b }'
+    awk -v m="$m" -v w="${wire[$m]}" -v b="$rtt_force" -v e="${eval_rt[$m]}" -v n="$(median < "$tmp/$m.net_us")" 'BEGIN {
+      printf "%s: the wire %.1f µs per round trip = %.2f x the bare round trip; the floor (the bare round trip\n", m, w, w / b
+      printf "plus the hull'"'"'s decode and evaluation, %.1f µs) is %.1f µs, and the run takes %.2f x that.\n", e, b + e, n / (b + e) }'
     echo
   done
+  echo "Why that is the floor: a round trip is two LCM 1.3.1 udpm transfers. Each send delivers the"
+  echo "datagram to every socket on the bus's port (the sender's own too: multicast loopback), and each"
+  echo "receiving process has LCM's receive thread woken, which hands the message to the handling thread"
+  echo "through a pipe: two wake-ups per message at each end, about 4 per round trip, on 2 shared cores."
+  echo "The bare round trip pays exactly these. The recorders add none (shipsim-record's tap is drained"
+  echo "every 5 ms, logger/udpm_tap.hpp); what is left above the floor is the run's other processes and"
+  echo "the machine's load at the moment (compare the bare round trip's p99)."
 } > "$out"
 cat "$out"
