@@ -131,7 +131,7 @@ void LcmDatagrams::feed(std::uint64_t sender, const std::uint8_t* p, std::size_t
     ++foreign_;
     return;
   }
-  std::memcpy(f.data.data() + offset, body, len);
+  if (len > 0) std::memcpy(f.data.data() + offset, body, len);  // (never with an empty message's null)
   if (++f.received == f.fragments) {
     sink(f.channel, f.data.data(), f.data.size(), utime);
     partial_.erase(sender);
