@@ -111,6 +111,12 @@ TEST_F(TapTest, WholeAndFragmentedMessages) {
   EXPECT_EQ(got[2].channel, "SHIPSIM_HULL_GEOMETRY");
   EXPECT_EQ(got[2].data, big);
   EXPECT_EQ(got[2].utime, 24);  // the time the message was whole
+  // An empty message in one fragment (nothing to copy).
+  const auto empty = fragment(10, "E", {}, 0, 0, 0, 1);
+  tap.feed(2, empty.data(), empty.size(), 25, sink);
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_EQ(got[3].channel, "E");
+  EXPECT_TRUE(got[3].data.empty());
   EXPECT_EQ(tap.foreign(), 0);
 }
 
