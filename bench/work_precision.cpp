@@ -195,7 +195,10 @@ class DirectForces final : public ForceSource {
   explicit DirectForces(hull::HullModel& m) : model_(m) {}
   void forces(int n, const double* t, const Eigen::Ref<const Mat>& Y, Eigen::Ref<ForceMatrix> F) override {
     ++calls_;
-    for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
+    for (int i = 0; i < n; ++i) {
+      F.col(i).head<6>() = model_.force(t[i], Y.col(i));
+      F(kDeckWaterRateRow, i) = model_.deck_water_rate(t[i], Y.col(i));
+    }
   }
 
  private:

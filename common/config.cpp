@@ -279,6 +279,11 @@ std::vector<KeySpec> build_schema() {
        "the hull's manoeuvring forces its surge component at the lateral-force point (the "
        "lateral part is in the diffraction force); off: the current only",
        one_of({"on", "off"})},
+      {"forces.water_on_deck", "auto",
+       "water shipped over the bulwark as a lumped mass on deck (weir and freeing-port flows, "
+       "quasi-static free surface; capsize_physics.md 6): auto (on when the hull has a "
+       "bulwark), on, off (the volume stays 0)",
+       one_of({"auto", "on", "off"})},
       {"propulsion.model", "propeller",
        "propeller (Wageningen B-series at constant revolutions set by the self-propulsion point "
        "at initial.speed_mps, slipstream on the rudder) or constant-thrust (the calm-water "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -142,6 +143,11 @@ double parse_number(std::istringstream& in, const std::string& where, const std:
   return v;
 }
 
+void expect_end(std::istringstream& in, const std::string& where) {
+  std::string rest;
+  if (in >> rest) throw ConfigError(where + ": unexpected '" + rest + "'");
+}
+
 }  // namespace
 
 HullGeometry parse_hull_file(const std::string& text, const std::string& origin) {
@@ -183,6 +189,44 @@ HullGeometry parse_hull_file(const std::string& text, const std::string& origin)
     } else if (scalars.count(word)) {
       *scalars[word] = parse_number(ls, where, "a number after '" + word + "'");
       seen[word] = true;
+    } else if (word == "bulwark") {
+      // bulwark HEIGHT FREEING_PORT_AREA [X_AFT X_FWD]
+      const std::string what = "'bulwark HEIGHT FREEING_PORT_AREA_PER_SIDE [X_AFT X_FWD]' [m, m^2, m]";
+      g.deck.bulwark_height = parse_number(ls, where, what);
+      g.deck.freeing_port_area = parse_number(ls, where, what);
+      std::string rest;
+      if (ls >> rest) {
+        std::istringstream ext(rest + " " + std::string(std::istreambuf_iterator<char>(ls), {}));
+        const double x0 = parse_number(ext, where, what);
+        const double x1 = parse_number(ext, where, what);
+        if (!(x1 > x0)) throw ConfigError(where + ": expected " + what + " with X_FWD > X_AFT");
+        g.deck.bulwark_x_aft = x0;
+        g.deck.bulwark_x_fwd = x1;
+        expect_end(ext, where);
+      }
+      if (!(g.deck.bulwark_height > 0) || g.deck.freeing_port_area < 0) {
+        throw ConfigError(where + ": expected " + what + " with HEIGHT > 0 and AREA >= 0");
+      }
+      expect_end(ls, where);
+    } else if (word == "forecastle") {
+      const std::string what = "'forecastle LENGTH HEIGHT' (length aft from the bow, height above deck) [m]";
+      g.deck.forecastle_length = parse_number(ls, where, what);
+      g.deck.forecastle_height = parse_number(ls, where, what);
+      if (!(g.deck.forecastle_length > 0) || !(g.deck.forecastle_height > 0)) {
+        throw ConfigError(where + ": expected " + what + " with positive numbers");
+      }
+      expect_end(ls, where);
+    } else if (word == "deckhouse") {
+      const std::string what = "'deckhouse X_AFT X_FWD BREADTH HEIGHT' [m]";
+      g.deck.deckhouse_x_aft = parse_number(ls, where, what);
+      g.deck.deckhouse_x_fwd = parse_number(ls, where, what);
+      g.deck.deckhouse_breadth = parse_number(ls, where, what);
+      g.deck.deckhouse_height = parse_number(ls, where, what);
+      if (!(g.deck.deckhouse_x_fwd > g.deck.deckhouse_x_aft) || !(g.deck.deckhouse_breadth > 0) ||
+          !(g.deck.deckhouse_height > 0)) {
+        throw ConfigError(where + ": expected " + what + " with X_FWD > X_AFT and positive sizes");
+      }
+      expect_end(ls, where);
     } else if (word == "station") {
       Section s;
       s.x = parse_number(ls, where, "the station position 'station X' [m forward of AP]");
@@ -206,7 +250,7 @@ HullGeometry parse_hull_file(const std::string& text, const std::string& origin)
       throw ConfigError(where + ": unknown keyword '" + word +
                         "' (allowed: name, lpp, beam, depth, draft, kg, kxx_over_b, kyy_over_l, "
                         "kzz_over_l, rudder_area, rudder_span, rudder_x, rudder_z, bilge_keel_breadth, "
-                        "bilge_keel_length, station)");
+                        "bilge_keel_length, bulwark, forecastle, deckhouse, station)");
     }
   }
   if (!header) throw ConfigError(origin + ": empty hull file (expected 'shipsim-hull 1')");
@@ -223,7 +267,46 @@ HullGeometry parse_hull_file(const std::string& text, const std::string& origin)
     }
   }
   if (g.name.empty()) g.name = origin;
+  const double x_end = g.sections.back().x, x_start = g.sections.front().x;
+  if (g.deck.has_deckhouse() &&
+      (g.deck.deckhouse_breadth >= g.beam || g.deck.deckhouse_x_aft < x_start ||
+       g.deck.deckhouse_x_fwd > x_end)) {
+    throw ConfigError(origin + ": the deckhouse must lie within the stations and be narrower than "
+                      "the beam");
+  }
+  if (g.deck.has_forecastle() && g.deck.forecastle_length >= x_end - x_start) {
+    throw ConfigError(origin + ": the forecastle must be shorter than the hull");
+  }
+  if (g.deck.has_bulwark() && g.deck.bulwark_x_fwd > 0 &&
+      (g.deck.bulwark_x_aft < x_start || g.deck.bulwark_x_fwd > x_end)) {
+    throw ConfigError(origin + ": the bulwark's X_AFT X_FWD must lie within the stations");
+  }
   return g;
+}
+
+void add_superstructures(HullGeometry& g) {
+  g.deck_edge.clear();
+  const DeckFittings& d = g.deck;
+  const double x_fc = g.sections.back().x - d.forecastle_length;
+  for (auto& s : g.sections) {
+    const Offset edge = s.points.back();
+    g.deck_edge.push_back(edge);
+    if (!d.has_forecastle() && !d.has_deckhouse()) continue;  // the sections as they were
+    // Stations exactly at an end of a superstructure belong to it (half a spacing of error in
+    // its length at most, as for any feature between stations).
+    if (d.has_forecastle() && s.x >= x_fc - 1e-9) {
+      s.points.push_back({edge.y, edge.z + 0.5 * d.forecastle_height});
+      s.points.push_back({edge.y, edge.z + d.forecastle_height});
+    } else if (d.has_deckhouse() && s.x >= d.deckhouse_x_aft - 1e-9 &&
+               s.x <= d.deckhouse_x_fwd + 1e-9) {
+      const double half = std::min(0.5 * d.deckhouse_breadth, edge.y);
+      s.points.push_back({half, edge.z});
+      s.points.push_back({half, edge.z + d.deckhouse_height});
+    } else {
+      s.points.push_back({edge.y * 2.0 / 3.0, edge.z});
+      s.points.push_back({edge.y / 3.0, edge.z});
+    }
+  }
 }
 
 void resample(HullGeometry& g, int stations, int pps) {
@@ -294,6 +377,7 @@ HullGeometry load_hull(const std::string& spec, const std::filesystem::path& bas
   }
   HullGeometry g = parse_hull_file(ss.str(), p.lexically_normal().string());
   resample(g, stations, pps);
+  add_superstructures(g);
   return g;
 }
 

@@ -17,7 +17,7 @@ constexpr double kRho = wave::kWaterDensity;
 const std::array<std::string, kNumTerms>& term_names() {
   static const std::array<std::string, kNumTerms> n = {
       "hydrostatic", "froude_krylov", "gravity", "damping", "manoeuvring", "rudder", "propulsion",
-      "diffraction"};
+      "diffraction", "water_on_deck"};
   return n;
 }
 
@@ -214,6 +214,13 @@ HullModel::HullModel(const Config& c)
   lateral_force_z_ = cg.z() - (1 - c.number("ship.lateral_force_depth")) * part.draft_m;
   orbital_velocity_ = c.str("forces.orbital_velocity") == "on";
 
+  // Water on deck (capsize_physics.md 6): on by default when the hull has a bulwark.
+  const std::string wod = c.str("forces.water_on_deck");
+  if (wod == "on" && !g.deck.has_bulwark()) {
+    c.fail("forces.water_on_deck", "on needs a hull with a bulwark (hull-file keyword 'bulwark')");
+  }
+  if (wod != "off" && !linear_) deck_water_ = WaterOnDeck(g, cg, kRho);
+
   // Propulsion: a constant thrust equal to the calm-water resistance at the service speed.
   PressureForce pf;
   Pose pose;
@@ -266,7 +273,21 @@ Eigen::Vector3d HullModel::water_velocity(double t, const Pose& pose, const Eige
   return R.transpose() * Eigen::Vector3d(w[0], w[1], w[2]);
 }
 
+const WaterOnDeck::Result& HullModel::deck_water_at(double t, const StateVector& y) {
+  if (!(t == deck_t_ && y == deck_y_)) {
+    deck_result_ = deck_water_.evaluate(field_, t, y);
+    deck_t_ = t;
+    deck_y_ = y;
+  }
+  return deck_result_;
+}
+
+double HullModel::deck_water_rate(double t, const StateVector& y) {
+  return deck_water_.active() ? deck_water_at(t, y).rate : 0.0;
+}
+
 void HullModel::set_wave_field(const wave::WaveField& field) {
+  deck_y_.setConstant(std::numeric_limits<double>::quiet_NaN());  // a new sea: forget the cache
   field_ = field;
   diffraction_.set_wave_field(field_);
   if (linear_) linear_fk_.set_wave_field(field_);
@@ -368,6 +389,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
     b[kPropulsion](0) = thrust_;
   }
   b[kPropulsion](0) -= resistance_factor_ * nu_r(0) * std::abs(nu_r(0));
+  b[kWaterOnDeck] = deck_water_.active() ? deck_water_at(t, y).force : Vector6::Zero();
 
   Vector6 total = Vector6::Zero();
   for (const auto& term : b) total += term;

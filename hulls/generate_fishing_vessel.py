@@ -97,6 +97,15 @@ def main():
         f.write("rudder_x -0.6     # centre of pressure, m forward of AP\n")
         f.write("rudder_z 1.3      # m above the baseline\n")
         f.write("bilge_keel_breadth 0.3\nbilge_keel_length 10.0\n")
+        # What stands on the deck: the published A-2's bulwark and forecastle heights were not
+        # found (capsize_physics.md 5), so these are ESTIMATES, labelled as such in the file.
+        f.write("# ESTIMATES (capsize_physics.md 5: not found for the A-2): a 1.0 m bulwark (the\n"
+                "# usual minimum height on an exposed freeboard deck) from the transom to the\n"
+                "# forecastle, with the ICLL Reg. 24 freeing-port area per side for a well of\n"
+                "# l = 0.7 L = 24.15 m: 0.07 l = 1.69 m^2 (capsize_physics.md 6.4); a forecastle\n"
+                "# 0.2 L = 6.9 m long, 1.8 m high (a standard superstructure height for small ships).\n")
+        f.write(f"bulwark 1.0 {0.07 * 0.7 * LPP:.2f}   # height above deck [m], freeing ports per side [m^2]\n")
+        f.write(f"forecastle {0.2 * LPP:.1f} 1.8    # length aft from the bow, height above deck [m]\n")
         for x, pts in secs:
             f.write(f"station {x:.4f}\n")
             for y, z in pts:

@@ -8,7 +8,7 @@
 namespace shipsim {
 
 ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
-    : props_(props), forces_(forces), tau_(6, 64) {
+    : props_(props), forces_(forces), tau_(kForceRows, 64) {
   const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
   mass_lu_.compute(M);
   mass_diag_ = M.diagonal();
@@ -23,7 +23,7 @@ double ShipDynamics::lagged_spectral_radius() const {
 
 void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
                        Eigen::Ref<ode::Mat> F) {
-  if (tau_.cols() < n) tau_.resize(6, n);
+  if (tau_.cols() < n) tau_.resize(kForceRows, n);
   forces_.forces(n, t, Y, tau_.leftCols(n));
   const double m = props_.mass;
   const double T = props_.rudder_time_constant;
@@ -36,7 +36,7 @@ void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>&
     auto f = F.col(i);
     f.segment<3>(idx::x) = body_to_earth(phi, theta, psi) * v;
     f.segment<3>(idx::phi) = euler_rate_matrix(phi, theta) * w;
-    Vector6 rhs6 = tau_.col(i);
+    Vector6 rhs6 = tau_.col(i).head<6>();
     rhs6.head<3>() -= m * w.cross(v);
     rhs6.tail<3>() -= w.cross(props_.inertia * w);
     if (form_ == AddedMassForm::kLaggedRhs) {
@@ -47,6 +47,7 @@ void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>&
     }
     const double target = std::clamp(delta_c_, -max_angle, max_angle);
     f(idx::delta) = std::clamp((target - y(idx::delta)) / T, -max_rate, max_rate);
+    f(idx::deck_water) = tau_(kDeckWaterRateRow, i);
   }
 }
 

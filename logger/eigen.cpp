@@ -34,7 +34,8 @@ namespace {
 
 using Matrix13 = Eigen::Matrix<double, kStateSize, kStateSize>;
 
-const char* const kGroupNames[kDofGroups] = {"roll", "heave", "pitch", "sway-yaw", "surge", "rudder"};
+const char* const kGroupNames[kDofGroups] = {"roll", "heave", "pitch", "sway-yaw", "surge", "rudder",
+                                             "deck-water"};
 
 // State component -> DOF group; a DOF's position and velocity together.
 int group_of(int i) {
@@ -44,6 +45,7 @@ int group_of(int i) {
     case idx::theta: case idx::q: return 2;
     case idx::y: case idx::psi: case idx::v: case idx::r: return 3;
     case idx::x: case idx::u: return 4;
+    case idx::deck_water: return 6;
     default: return 5;  // idx::delta
   }
 }
@@ -111,7 +113,7 @@ EigenCase::EigenCase(const std::string& log) : log_(log) {
   from_message(to_message(model_->properties(), 0), props_);
   static const char* const kSignals[kStateSize + 1] = {
       "x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave_velocity",
-      "roll_rate", "pitch_rate", "yaw_rate", "rudder", "rudder_cmd"};
+      "roll_rate", "pitch_rate", "yaw_rate", "rudder", "deck_water", "rudder_cmd"};
   std::vector<TimeSeries> sig;
   try {
     for (const char* n : kSignals) sig.push_back(read_signal(log, n));
@@ -138,6 +140,8 @@ StateVector EigenCase::weights() const {
   // eigenvector is the rudder angle plus the ship's response to it) is told by its rudder part.
   // Every other mode has a zero rudder component (the servo row of the Jacobian is diagonal).
   w(idx::delta) = M.diagonal().maxCoeff();
+  // The water on deck likewise (its mode is the drain through the freeing ports).
+  w(idx::deck_water) = M.diagonal().maxCoeff();
   return w;
 }
 

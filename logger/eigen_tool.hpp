@@ -17,7 +17,7 @@ namespace hull { class HullModel; }
 
 namespace shipsim::logs {
 
-constexpr int kDofGroups = 6;  // roll, heave, pitch, sway-yaw, surge, rudder
+constexpr int kDofGroups = 7;  // roll, heave, pitch, sway-yaw, surge, rudder, deck water
 const char* dof_group_name(int g);
 
 struct Mode {

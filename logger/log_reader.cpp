@@ -269,6 +269,7 @@ Summary summarize(const std::string& path) {
       ++s.states;
       seqs.add(e.channel, st.seq);
       s.max_abs_roll_deg = std::max(s.max_abs_roll_deg, std::abs(rad2deg(st.eta[3])));
+      s.max_deck_water_m3 = std::max(s.max_deck_water_m3, st.deck_water_m3);
       if (!s.final_state || st.seq >= s.final_state->seq) s.final_state = st;
       track[st.seq] = st;
       heading[st.seq] = {st.t_s, st.eta[5]};
@@ -384,6 +385,7 @@ void write_json(const Summary& s, std::ostream& out) {
   }
   j.key("states").value(s.states);
   j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
+  j.key("max_deck_water_m3").value(s.max_deck_water_m3);
   j.key("capsized").value(s.capsized);
   j.key("interrupted").value(s.interrupted);
   j.key("capsize_time_s");
@@ -514,6 +516,11 @@ void write_text(const Summary& s, std::ostream& out) {
   }
   std::snprintf(buf, sizeof buf, "max |roll|  %.3f deg\n", s.max_abs_roll_deg);
   out << buf;
+  if (s.max_deck_water_m3 > 0) {  // a hull with a bulwark that shipped water
+    std::snprintf(buf, sizeof buf, "deck water  max %.3f m^3 (%.1f t)\n", s.max_deck_water_m3,
+                  s.max_deck_water_m3 * 1.025);
+    out << buf;
+  }
   if (s.capsized) {
     std::snprintf(buf, sizeof buf, "capsize     at t = %.4f s\n", *s.capsize_time_s);
     out << buf;
@@ -826,6 +833,7 @@ const std::vector<SignalDef>& signal_defs() {
       {"rudder", "rad", [](const ship_state_t& s) { return s.rudder_rad; }},
       {"rudder_cmd", "rad", [](const ship_state_t& s) { return s.rudder_cmd_rad; }},
       {"wave_elevation", "m", [](const ship_state_t& s) { return s.wave_elevation_m; }},
+      {"deck_water", "m^3", [](const ship_state_t& s) { return s.deck_water_m3; }},
   };
   return d;
 }

@@ -368,7 +368,7 @@ int main(int argc, char** argv) {
       ("channel", po::value<std::string>(&ch), "csv: the channel to tabulate")
       ("signals", po::value<std::string>(&signals),
        "compare: comma-separated signals (default roll,yaw_rate): x, y, z, roll, pitch, yaw, surge, "
-       "sway, heave_velocity, roll_rate, pitch_rate, yaw_rate, rudder, rudder_cmd, wave_elevation")
+       "sway, heave_velocity, roll_rate, pitch_rate, yaw_rate, rudder, rudder_cmd, wave_elevation, deck_water")
       ("dt", po::value<double>(&dt), "compare: a uniform grid of this step [s] (default: REF's states)")
       ("out", po::value<std::string>(&out_dir), "plot: output directory")
       ("every", po::value<std::string>(&every_text),

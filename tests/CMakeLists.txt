@@ -167,6 +167,12 @@ set_tests_properties(slurm_campaign PROPERTIES
   ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
   TIMEOUT 300 RUN_SERIAL TRUE)
 
+# Decks and what stands on them: weir and orifice flows, the heeled well, the loll of a barge with
+# water on deck, the forecastle's buoyancy, a bulwark high enough to ship no water.
+shipsim_unit_test(water_on_deck_test unit/water_on_deck_test.cpp)
+target_link_libraries(water_on_deck_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm shipsim_logger)
+target_include_directories(water_on_deck_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
 # Capsize-physics couplings: heel in a turn, orbital velocity at the rudder, the propeller.
 shipsim_unit_test(capsize_physics_test unit/capsize_physics_test.cpp)
 target_link_libraries(capsize_physics_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm shipsim_logger)

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
         y(6 + i) = s.nu[i];
       }
       y(idx::delta) = s.rudder_rad;
+      y(idx::deck_water) = s.deck_water_m3;
       if (!y.allFinite() || !std::isfinite(s.t_s)) {
         node.reject(channel::kState, "non-finite");
         return;

@@ -6,7 +6,8 @@
 
 namespace shipsim {
 
-constexpr int kStateSize = 13;  // eta (6), nu (6), rudder angle
+// eta (6), nu (6), rudder angle, volume of water on deck (water_on_deck.hpp; 0 without a bulwark)
+constexpr int kStateSize = 14;
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
@@ -15,6 +16,7 @@ namespace idx {
 constexpr int x = 0, y = 1, z = 2, phi = 3, theta = 4, psi = 5;
 constexpr int u = 6, v = 7, w = 8, p = 9, q = 10, r = 11;
 constexpr int delta = 12;
+constexpr int deck_water = 13;  // [m^3]
 constexpr int eta = 0, nu = 6;
 }  // namespace idx
 

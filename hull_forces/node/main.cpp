@@ -45,7 +45,7 @@ Invalid validate(const force_request_t& r) {
   for (int i = 0; i < r.num_states; ++i) {
     if (!std::isfinite(r.t_s[static_cast<size_t>(i)])) return {"non-finite", "non-finite time"};
     if (r.state[static_cast<size_t>(i)].size() != kStateSize) {
-      return {"inconsistent sizes", "a state is not 13 numbers"};
+      return {"inconsistent sizes", "a state is not " + std::to_string(kStateSize) + " numbers"};
     }
     for (double v : r.state[static_cast<size_t>(i)]) {
       if (!std::isfinite(v)) return {"non-finite", "non-finite state"};
@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
         const bool want = r.want_breakdown != 0;
         rep.num_states = r.num_states;
         rep.force.assign(static_cast<size_t>(r.num_states), std::vector<double>(6));
+        rep.deck_water_rate_m3ps.assign(static_cast<size_t>(r.num_states), 0.0);
         if (want) {
           rep.num_terms = hull::kNumTerms;
           rep.term_names.assign(hull::term_names().begin(), hull::term_names().end());
@@ -142,12 +143,13 @@ int main(int argc, char** argv) {
           for (int j = 0; j < kStateSize; ++j) y(j) = r.state[si][static_cast<size_t>(j)];
           const Vector6 f = model.force(r.t_s[si], y, want ? &breakdown : nullptr);
           for (int j = 0; j < 6; ++j) rep.force[si][static_cast<size_t>(j)] = f(j);
+          rep.deck_water_rate_m3ps[si] = model.deck_water_rate(r.t_s[si], y);
           if (want) {
             for (int k = 0; k < hull::kNumTerms; ++k)
               for (int j = 0; j < 6; ++j)
                 rep.terms[si][static_cast<size_t>(k)][static_cast<size_t>(j)] = breakdown[k](j);
           }
-          if (!f.allFinite()) {
+          if (!f.allFinite() || !std::isfinite(rep.deck_water_rate_m3ps[si])) {
             rep.status = 2;
             rep.error = "non-finite force at t = " + std::to_string(r.t_s[si]);
           }

@@ -28,6 +28,24 @@ struct RudderGeometry {
   double z = 0;     // centre of pressure above the baseline [m]
 };
 
+// What stands on the deck (hull-file keywords `bulwark`, `forecastle`, `deckhouse`; hulls/README.md).
+// The forecastle and the deckhouse are watertight: load_hull raises the sections under them, so the
+// pressure integration, the hydrostatics and the GZ curve see their volume. The bulwark is not: it
+// holds shipped water on the deck (water_on_deck.hpp); its plate adds no buoyancy (a few
+// centimetres thick) and its outside takes no wave pressure.
+struct DeckFittings {
+  double bulwark_height = 0;     // above the deck at side [m]; 0: no bulwark
+  double freeing_port_area = 0;  // per side [m^2]
+  double bulwark_x_aft = 0, bulwark_x_fwd = 0;  // extent of the well [m fwd of AP]; both 0: the
+                                                // aft end to the forecastle (or the bow)
+  double forecastle_length = 0, forecastle_height = 0;  // from the forward end aft; above deck [m]
+  double deckhouse_x_aft = 0, deckhouse_x_fwd = 0;      // [m fwd of AP]
+  double deckhouse_breadth = 0, deckhouse_height = 0;   // [m]
+  bool has_bulwark() const { return bulwark_height > 0; }
+  bool has_forecastle() const { return forecastle_length > 0 && forecastle_height > 0; }
+  bool has_deckhouse() const { return deckhouse_breadth > 0 && deckhouse_height > 0; }
+};
+
 struct MeshSurface;  // shipsim/mesh_hull.hpp
 struct MeshFrame;
 
@@ -41,6 +59,9 @@ struct HullGeometry {
   RudderGeometry rudder;
   double bilge_keel_breadth = 0, bilge_keel_length = 0;  // [m] (roll-damping estimates)
   std::vector<Section> sections;  // sorted by x
+  DeckFittings deck;
+  // The deck edge of each section (its last offset before the superstructures were added on top).
+  std::vector<Offset> deck_edge;
   // An STL hull's own surface (build_mesh returns it as it is; the sections are cut from it).
   std::shared_ptr<const MeshSurface> surface;
 };
@@ -61,5 +82,14 @@ HullGeometry parse_hull_file(const std::string& text, const std::string& origin)
 // already share one point count) and interpolates to `stations` evenly spaced stations between the
 // first and last (kept when the count already matches).
 void resample(HullGeometry& g, int stations, int points_per_side);
+
+// Raises the sections under the forecastle and the deckhouse and records each section's deck edge
+// (g.deck_edge). With a forecastle or a deckhouse every section gets two more offsets, so they keep one point count: under the
+// forecastle the side continues up to its top; under a deckhouse the deck runs in to the house's
+// side, which rises to its top; elsewhere the two points lie on the deck (2/3 and 1/3 of the
+// deck-edge half-breadth), adding nothing. The step between a raised and a plain station is a
+// sloping bulkhead one station spacing long. A deckhouse on the forecastle is not modelled (the
+// forecastle wins). Called by load_hull for hull files after resample.
+void add_superstructures(HullGeometry& g);
 
 }  // namespace shipsim::hull

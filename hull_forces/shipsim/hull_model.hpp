@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "shipsim/radiation_2d.hpp"
 #include "shipsim/roll_damping.hpp"
 #include "shipsim/ship_state.hpp"
+#include "shipsim/water_on_deck.hpp"
 #include "shipsim/wave_field.hpp"
 
 namespace shipsim::hull {
@@ -26,7 +28,7 @@ namespace shipsim::hull {
 // (weight and buoyancy balance at equilibrium), kFroudeKrylov is the incident-wave force on the
 // mean wetted hull and kDamping is -b nu_r.
 enum Term { kHydrostatic = 0, kFroudeKrylov, kGravity, kDamping, kManoeuvring, kRudder,
-            kPropulsion, kDiffraction, kNumTerms };
+            kPropulsion, kDiffraction, kWaterOnDeck, kNumTerms };
 const std::array<std::string, kNumTerms>& term_names();
 using Breakdown = std::array<Vector6, kNumTerms>;
 
@@ -69,6 +71,11 @@ class HullModel {
   // Total external force and moment (body axes, about G) at time t and state y; everything but
   // the rigid-body and added-mass inertia. `breakdown`, if given, receives each term.
   Vector6 force(double t, const StateVector& y, Breakdown* breakdown = nullptr);
+  // dV/dt of the water on deck at (t, y) [m^3/s] (0 when forces.water_on_deck is off); the rate
+  // of the state's idx::deck_water that the force's kWaterOnDeck term belongs to.
+  double deck_water_rate(double t, const StateVector& y);
+  const WaterOnDeck& water_on_deck() const { return deck_water_; }
+  bool water_on_deck_on() const { return deck_water_.active(); }
 
  private:
   std::unique_ptr<Hydrostatics> hydro_;
@@ -106,6 +113,13 @@ class HullModel {
   Eigen::Vector3d water_velocity(double t, const Pose& pose, const Eigen::Matrix3d& R,
                                  double x_body, double z_body) const;
   UserCoefficients user_;         // ship.added_mass, ship.damping_* (shipsim/loading.hpp)
+  // Water on deck (forces.water_on_deck); the last evaluation is kept, since the force and the
+  // rate are asked for at the same (t, y) one after the other.
+  WaterOnDeck deck_water_;
+  double deck_t_ = 0;
+  StateVector deck_y_ = StateVector::Constant(std::numeric_limits<double>::quiet_NaN());
+  WaterOnDeck::Result deck_result_;
+  const WaterOnDeck::Result& deck_water_at(double t, const StateVector& y);
   bool manoeuvring_on_ = true;
 };
 

@@ -79,6 +79,8 @@ class LcmForceClient final : public ForceSource {
       for (const auto& row : r.force)
         for (double v : row)
           if (!std::isfinite(v)) return "non-finite";
+      for (double v : r.deck_water_rate_m3ps)
+        if (!std::isfinite(v)) return "non-finite";
       for (const auto& per_state : r.terms)
         for (const auto& row : per_state)
           for (double v : row)
@@ -133,8 +135,10 @@ class LcmForceClient final : public ForceSource {
       throw NodeError("hull_forces", "hull_forces answered request " + std::to_string(pending_) +
                                          " with the wrong batch size");
     }
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       for (int j = 0; j < 6; ++j) F(j, i) = reply_.force[static_cast<size_t>(i)][static_cast<size_t>(j)];
+      F(kDeckWaterRateRow, i) = reply_.deck_water_rate_m3ps[static_cast<size_t>(i)];
+    }
   }
 
   LcmNode& node_;

@@ -33,6 +33,7 @@ inline ship_state_t to_message(const StateSample& s) {
   }
   m.rudder_rad = s.y(idx::delta);
   m.rudder_cmd_rad = s.rudder_cmd;
+  m.deck_water_m3 = s.y(idx::deck_water);
   return m;
 }
 

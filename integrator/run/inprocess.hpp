@@ -48,7 +48,10 @@ class InProcessForces final : public ForceSource {
       return;
     }
     ++calls_;
-    for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
+    for (int i = 0; i < n; ++i) {
+      F.col(i).head<6>() = model_.force(t[i], Y.col(i));
+      F(kDeckWaterRateRow, i) = model_.deck_water_rate(t[i], Y.col(i));
+    }
   }
 
  private:
@@ -68,6 +71,7 @@ class InProcessRudder final : public RudderSource {
       y(6 + i) = m.nu[i];
     }
     y(idx::delta) = m.rudder_rad;
+    y(idx::deck_water) = m.deck_water_m3;
     rudder_cmd_t cmd{};
     cmd.utime = m.utime;
     cmd.seq = m.seq;

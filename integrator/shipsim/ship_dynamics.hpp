@@ -3,6 +3,7 @@
 //   eta' = J(eta) nu
 //   (M_RB + A) nu' = tau(t, eta, nu, delta) - [ m omega x v ; omega x (I omega) ]
 //   delta' = clamp((clamp(delta_c) - delta) / T, -rate, rate)      (steering gear, paper eq. 15)
+//   V_deck' = Q_in - Q_out   (water on deck, from the ForceSource; its weight is in tau)
 // with tau from a ForceSource (hull_forces, in this process or over LCM) and delta_c held over
 // each control interval.
 #pragma once
@@ -19,7 +20,11 @@
 
 namespace shipsim {
 
-using ForceMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+// Rows 0-5: X, Y, Z [N], K, M, N [N m]; row 6: the rate of the state's water on deck, dV/dt
+// [m^3/s] (the hull model's lumped water-on-deck flow, hull_forces/water_on_deck.hpp).
+constexpr int kForceRows = 7;
+constexpr int kDeckWaterRateRow = 6;
+using ForceMatrix = Eigen::Matrix<double, kForceRows, Eigen::Dynamic>;
 
 // Raised when another node stays silent or answers with an error; names the node.
 class NodeError : public std::runtime_error {
@@ -35,7 +40,8 @@ class NodeError : public std::runtime_error {
 class ForceSource {
  public:
   virtual ~ForceSource() = default;
-  // F.col(i): total external force and moment (body axes, about G) at t[i], state Y.col(i).
+  // F.col(i): total external force and moment (body axes, about G) at t[i], state Y.col(i), and
+  // in row kDeckWaterRateRow the rate of the water on deck.
   virtual void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
                       Eigen::Ref<ForceMatrix> F) = 0;
   // Batched calls made so far (LCM round trips, or in-process calls).

@@ -55,6 +55,7 @@ struct Summary {
   double t_end_s = 0;
   std::optional<ship_state_t> final_state;
   double max_abs_roll_deg = 0;
+  double max_deck_water_m3 = 0;  // largest volume of water on deck in the log [m^3]
   bool capsized = false;
   bool interrupted = false;  // the run was stopped by a signal (its last event, kind 5)
   std::optional<double> capsize_time_s;

@@ -73,7 +73,7 @@ force_request_t request(int n, std::int32_t client) {
   r.client_id = client;
   r.num_states = n;
   r.t_s.assign(static_cast<size_t>(n), 1.0);
-  r.state.assign(static_cast<size_t>(n), std::vector<double>(13, 0.0));
+  r.state.assign(static_cast<size_t>(n), std::vector<double>(14, 0.0));
   return r;
 }
 force_reply_t reply(int n, std::int32_t client, std::int64_t id) {
@@ -82,6 +82,7 @@ force_reply_t reply(int n, std::int32_t client, std::int64_t id) {
   r.request_id = id;
   r.num_states = n;
   r.force.assign(static_cast<size_t>(n), std::vector<double>(6, 1.0));
+  r.deck_water_rate_m3ps.assign(static_cast<size_t>(n), 0.0);
   return r;
 }
 rudder_cmd_t command(double v, std::int64_t seq) {
@@ -188,7 +189,7 @@ struct Hooks {
     pub(kRep, encode(rep));
     force_request_t ahead = r;
     ahead.request_id = r.request_id + 1000000000;
-    ahead.state[0][k % 13] = kNaN;
+    ahead.state[0][k % 14] = kNaN;
     pub(kReq, encode(ahead));
   }
 };

@@ -17,7 +17,7 @@ struct ConstantForces final : ForceSource {
   Vector6 tau;
   void forces(int n, const double*, const Eigen::Ref<const ode::Mat>&,
               Eigen::Ref<ForceMatrix> F) override {
-    for (int i = 0; i < n; ++i) F.col(i) = tau;
+    for (int i = 0; i < n; ++i) F.col(i) << tau, 0.0;
     ++calls_;
   }
 };

@@ -42,7 +42,7 @@ force_request_t a_request() {
   r.request_id = 7;
   r.num_states = 3;
   r.t_s = {0.1, 0.2, 0.3};
-  r.state.assign(3, std::vector<double>(13, 1.5));
+  r.state.assign(3, std::vector<double>(14, 1.5));
   return r;
 }
 force_reply_t a_reply() {
@@ -50,6 +50,7 @@ force_reply_t a_reply() {
   r.error = "some error";
   r.num_states = 2;
   r.force.assign(2, std::vector<double>(6, -2.0));
+  r.deck_water_rate_m3ps.assign(2, 0.5);
   r.num_terms = 3;
   r.term_names = {"a", "bb", ""};
   r.terms.assign(2, std::vector<std::vector<double>>(3, std::vector<double>(6, 0.25)));

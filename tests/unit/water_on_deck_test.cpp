@@ -1,0 +1,256 @@
+// Decks and what stands on them (issue 12; ../shared/reference/capsize_physics.md 6): the weir and
+// orifice laws, the quasi-static free surface on a heeled deck, the loll angle a known mass of
+// water on deck gives a box barge, the buoyancy of an immersed forecastle, and a bulwark high
+// enough that the capsize scenario ships no water.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "inprocess.hpp"
+#include "shipsim/autopilot.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/froude_krylov.hpp"
+#include "shipsim/hull_geometry.hpp"
+#include "shipsim/hull_mesh.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/simulation.hpp"
+#include "shipsim/water_on_deck.hpp"
+
+using namespace shipsim;
+using namespace shipsim::hull;
+
+namespace {
+const std::string kSource = SHIPSIM_SOURCE_DIR;
+constexpr double kG = wave::kGravity, kRho = wave::kWaterDensity;
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A box barge L 40, B 8, D 6 m as a hull file, stations every 2 m, with extra lines.
+std::string box_hull(const std::string& extra) {
+  std::ostringstream s;
+  s << "shipsim-hull 1\nname box with deck fittings\nlpp 40\nbeam 8\ndepth 6\ndraft 2\nkg 3.0\n"
+    << extra << "\n";
+  for (int i = 0; i <= 20; ++i) s << "station " << 2 * i << "\n  0 0\n  4 0\n  4 6\n";
+  return s.str();
+}
+
+struct StateLog final : Recorder {
+  std::vector<StateSample> states;
+  void run_info(const RunSettings&, const Config&) override {}
+  void state(const StateSample& s) override { states.push_back(s); }
+  void stats(const IntervalStats&) override {}
+  void event(const RunEvent&) override {}
+};
+
+std::vector<StateSample> run(const Config& config) {
+  HullModel model(config);
+  model.set_wave_field(wave::from_config(config));
+  InProcessForces forces(model);
+  auto law = autopilot::make_law(config);
+  InProcessRudder rudder(*law, nullptr);
+  StateLog log;
+  run_simulation(RunSettings::from_config(config), config, model.properties(), forces, rudder, log);
+  return log.states;
+}
+}  // namespace
+
+// 6.2 verification: Francis weir L 4 m, H 0.36 m, L_e = L - 0.2 H -> 1.56 m^3/s (Francis' 1.84 is
+// (2/3) C_d sqrt(2 g) with C_d 0.623 at g 9.81); 10 m of bulwark at 0.30 m, C_d 0.62: 3.01 m^3/s;
+// orifice 1.69 m^2 at 0.30 m, C_d 0.6: 2.46 m^3/s.
+TEST(WaterOnDeck, WeirAndOrificeMatchTheVerificationNumbers) {
+  EXPECT_NEAR(weir_flow(0.623, 4.0 - 0.2 * 0.36, 0.36, 9.81), 1.561, 0.002);
+  EXPECT_NEAR(weir_flow(0.62, 10.0, 0.30, 9.81), 3.01, 0.005);
+  EXPECT_NEAR(orifice_flow(0.6, 1.69, 0.30, 9.81), 2.46, 0.005);
+  EXPECT_NEAR(orifice_flow(0.6, 1.69, -0.30, 9.81), -2.46, 0.005);
+  EXPECT_EQ(weir_flow(0.62, 10.0, -0.1, 9.81), 0.0);
+  // The regularised root below 1 cm: continuous at 1 cm, finite slope at 0, zero at 0.
+  EXPECT_NEAR(orifice_flow(0.6, 1.0, 0.01, 9.81), orifice_flow(0.6, 1.0, 0.01 + 1e-12, 9.81), 1e-9);
+  EXPECT_EQ(orifice_flow(0.6, 1.0, 0.0, 9.81), 0.0);
+}
+
+// 6.3 verification (analytic vs strip integration): b 6 m, h0 0.30 m: 5 deg -> y_c 0.8749 m,
+// 10 deg -> 1.4938 m (wedge), 20 deg -> 1.9517 m; the wedge's height c tan(phi) / 3.
+TEST(WaterOnDeck, HeeledWellCentroidMatchesTheReferenceWedge) {
+  const double b = 6, l = 10, V = 0.30 * b * l;
+  EXPECT_NEAR(well_water(b, l, V, 5 * kPi / 180).y, 0.8749, 1e-4);
+  EXPECT_NEAR(well_water(b, l, V, 10 * kPi / 180).y, 1.4938, 1e-4);
+  const WellWater w20 = well_water(b, l, V, 20 * kPi / 180);
+  EXPECT_NEAR(w20.y, 1.9517, 1e-4);
+  const double t = std::tan(20 * kPi / 180), c = std::sqrt(2 * 0.30 * b / t);
+  EXPECT_NEAR(w20.z, c * t / 3, 1e-12);
+  EXPECT_NEAR(w20.depth_starboard, c * t, 1e-12);
+  EXPECT_EQ(w20.depth_port, 0.0);
+  // Port down: the mirror image.
+  EXPECT_NEAR(well_water(b, l, V, -20 * kPi / 180).y, -1.9517, 1e-4);
+  EXPECT_EQ(well_water(b, l, 0.0, 0.3).y, 0.0);
+}
+
+// A box barge with 32 m^3 of water on its full-breadth deck (h0 = 0.1 m) lolls: the free surface
+// of a well as broad as the ship cancels BM, so the barge heels until the wedge against the low
+// bulwark balances its wall-sided righting moment. Hand calculation (6.3 wedge, wall-sided GZ
+// with the water's weight in the displacement and in KG):
+//   (V_d + V) sin(phi) (GM' + BM' tan^2(phi) / 2) = V (y_c cos(phi) + (z_c - h0/2) sin(phi)).
+// The model's equilibrium (pressure integration + water_on_deck, heave trimmed to zero vertical
+// force) must sit at the same angle.
+TEST(WaterOnDeck, LollAngleOfABargeWithWaterOnDeckMatchesTheHandCalculation) {
+  const double L = 40, B = 8, D = 6, T = 2, KG = 3, V = 32;
+  // Hand calculation.
+  const double Vd = L * B * T, Vt = Vd + V, Tp = Vt / (L * B), h0 = V / (L * B);
+  const double KGp = (Vd * KG + V * (D + h0 / 2)) / Vt;
+  const double BMp = B * B / (12 * Tp), GMp = Tp / 2 + BMp - KGp;
+  auto hand = [&](double phi) {
+    const double t = std::tan(phi);
+    double yc, zc;
+    if (std::abs(t) <= 2 * h0 / B) {
+      yc = B * B * t / (12 * h0);
+      zc = h0 / 2 + t * t * B * B / (24 * h0);
+    } else {
+      const double c = std::sqrt(2 * h0 * B / std::abs(t));
+      yc = B / 2 - c / 3;
+      zc = c * std::abs(t) / 3;
+    }
+    return Vt * std::sin(phi) * (GMp + 0.5 * BMp * t * t) -
+           V * (yc * std::cos(phi) + (zc - h0 / 2) * std::sin(phi));
+  };
+  auto bisect = [](auto f, double lo, double hi) {
+    const double flo = f(lo);
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      ((f(mid) > 0) == (flo > 0) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double phi_hand = bisect(hand, 5 * kPi / 180, 40 * kPi / 180);
+  ASSERT_GT(phi_hand, 10 * kPi / 180);  // a wedge (tan > 2 h0 / B) with the deck edge dry (44 deg)
+
+  const std::string hull = write_file("loll_box.hull", box_hull("bulwark 3.0 0"));
+  const Config c = Config::load(kSource + "/scenarios/default.ini",
+                                {"ship.hull=" + hull, "wave.type=none", "initial.speed_mps=0",
+                                 "propulsion.model=constant-thrust"});
+  HullModel m(c);
+  m.set_wave_field(wave::from_config(c));
+  ASSERT_TRUE(m.water_on_deck_on());
+  EXPECT_NEAR(m.water_on_deck().breadth(), B, 1e-12);
+  EXPECT_NEAR(m.water_on_deck().length(), L, 1e-12);
+  // Roll moment at heel phi, heave trimmed so the earth-vertical force vanishes.
+  auto roll_moment = [&](double phi) {
+    StateVector y = StateVector::Zero();
+    y(idx::phi) = phi;
+    y(idx::theta) = m.properties().equilibrium_theta;
+    y(idx::deck_water) = V;
+    auto vertical = [&](double z) {
+      y(idx::z) = z;
+      const Vector6 f = m.force(0.0, y);
+      return (body_to_earth(phi, y(idx::theta), 0.0) * f.head<3>())(2);
+    };
+    y(idx::z) = bisect(vertical, m.properties().equilibrium_z - 1.0,
+                       m.properties().equilibrium_z + 1.0);
+    return m.force(0.0, y)(3);
+  };
+  const double phi_model = bisect(roll_moment, 5 * kPi / 180, 40 * kPi / 180);
+  // The pressure integration is exact on the box's planar facets and the model's well is the
+  // hand calculation's rectangle: agreement to the bisection's resolution, not a fitted band.
+  EXPECT_NEAR(phi_model * 180 / kPi, phi_hand * 180 / kPi, 1e-3) << "hand " << phi_hand * 180 / kPi;
+  // Without the water (water_on_deck off) the barge floats upright: the heel is the water's.
+  const Config off = Config::load(kSource + "/scenarios/default.ini",
+                                  {"ship.hull=" + hull, "wave.type=none", "initial.speed_mps=0",
+                                   "propulsion.model=constant-thrust", "forces.water_on_deck=off"});
+  HullModel dry(off);
+  StateVector y = StateVector::Zero();
+  y(idx::z) = dry.properties().equilibrium_z;
+  y(idx::phi) = phi_hand;
+  y(idx::deck_water) = V;
+  EXPECT_LT(dry.force(0.0, y)(3), 0.0);  // restoring: GM 0.67 m without the free surface
+  EXPECT_EQ(dry.deck_water_rate(0.0, y), 0.0);
+}
+
+// The forecastle is watertight volume added to the sections: submerged, its buoyancy is
+// rho g B h L_fc plus the sloping bulkhead at its aft end (at most one station spacing long);
+// the difference between two lengths on stations is exact.
+TEST(WaterOnDeck, ImmersedForecastleBuoysByItsVolume) {
+  const double B = 8, h = 2, dx = 2;
+  auto submerged_force = [&](const std::string& extra, double* volume) {
+    const std::string path = write_file("fc_box.hull", box_hull(extra));
+    HullGeometry g = load_hull(path, "", 21, 3);
+    HullMesh mesh = build_mesh(g);
+    *volume = mesh.enclosed_volume();
+    PressureIntegrator p(mesh);
+    Pose pose;
+    pose.position = Eigen::Vector3d(0, 0, 30.0);  // baseline 30 m down: all of it under water
+    PressureForce f;
+    static const wave::WaveField calm;
+    p.integrate(calm, 0.0, pose, f);
+    return f.static_force.z();
+  };
+  double v0, v8, v12;
+  const double f0 = submerged_force("", &v0);
+  const double f8 = submerged_force("forecastle 8 2", &v8);
+  const double f12 = submerged_force("forecastle 12 2", &v12);
+  EXPECT_NEAR(v0, 40 * B * 6, 1e-9);
+  EXPECT_NEAR(f0, -kRho * kG * v0, 1e-9 * kRho * kG * v0);
+  // Upward (NED z down) buoyancy of the forecastle alone.
+  const double b8 = -(f8 - f0) / (kRho * kG), b12 = -(f12 - f0) / (kRho * kG);
+  EXPECT_NEAR(b12 - b8, B * h * 4, 1e-8);
+  EXPECT_NEAR(b8, v8 - v0, 1e-8);
+  EXPECT_GT(b8, B * h * 8);
+  EXPECT_LT(b8, B * h * (8 + dx));
+}
+
+// The hull file's deck fittings: parsed, and bad lines refused naming the file and the line.
+TEST(WaterOnDeck, HullFileDeckFittingsAreParsedAndChecked) {
+  const HullGeometry g = parse_hull_file(
+      box_hull("bulwark 1.2 3.5 4 30\nforecastle 6 2.5\ndeckhouse 10 16 4 2.2"), "box.hull");
+  EXPECT_EQ(g.deck.bulwark_height, 1.2);
+  EXPECT_EQ(g.deck.freeing_port_area, 3.5);
+  EXPECT_EQ(g.deck.bulwark_x_aft, 4);
+  EXPECT_EQ(g.deck.bulwark_x_fwd, 30);
+  EXPECT_EQ(g.deck.forecastle_length, 6);
+  EXPECT_EQ(g.deck.deckhouse_breadth, 4);
+  for (const char* bad : {"bulwark 0 1", "bulwark 1", "bulwark 1 1 30 4", "forecastle 6",
+                          "deckhouse 10 16 9 2", "forecastle 50 2", "bulwark 1 1 x"}) {
+    try {
+      parse_hull_file(box_hull(bad), "box.hull");
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("box.hull"), std::string::npos) << e.what();
+    }
+  }
+  // A deckhouse adds its volume where it stands (a centreline box on the deck).
+  HullGeometry d = parse_hull_file(box_hull("deckhouse 10 16 4 2"), "box.hull");
+  HullGeometry plain = parse_hull_file(box_hull(""), "box.hull");
+  add_superstructures(d);
+  add_superstructures(plain);
+  const double extra = build_mesh(d).enclosed_volume() - build_mesh(plain).enclosed_volume();
+  EXPECT_GT(extra, 4 * 2 * 6);         // stations 10..16 raised
+  EXPECT_LT(extra, 4 * 2 * (6 + 2 * 2));  // plus at most a spacing of sloping end at each end
+}
+
+// The capsize scenario ships water over the A-2's 1 m bulwark; with a 10 m bulwark (and the
+// freeing ports' flaps shut to the sea) not a drop comes aboard.
+TEST(WaterOnDeck, AHighEnoughBulwarkShipsNoWater) {
+  std::ifstream in(kSource + "/hulls/fishing_vessel.hull");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string high = std::regex_replace(text.str(), std::regex("\nbulwark 1\\.0 "), "\nbulwark 10.0 ");
+  ASSERT_NE(high, text.str());
+  const std::string path = write_file("high_bulwark.hull", high);
+  auto max_water = [](const std::vector<StateSample>& s) {
+    double v = 0;
+    for (const auto& x : s) v = std::max(v, x.y(idx::deck_water));
+    return v;
+  };
+  const std::string scenario = kSource + "/scenarios/capsize.ini";
+  const double shipped = max_water(run(Config::load(scenario, {"integrator.t_end=30"})));
+  const double none =
+      max_water(run(Config::load(scenario, {"integrator.t_end=30", "ship.hull=" + path})));
+  EXPECT_GT(shipped, 1.0);  // m^3: the 1 m bulwark's crest is under water on the crests
+  EXPECT_EQ(none, 0.0);
+}
