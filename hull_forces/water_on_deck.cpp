@@ -100,6 +100,13 @@ WaterOnDeck::Result WaterOnDeck::evaluate(const wave::WaveField& sea, double t,
   const double capacity = length_ * breadth_ * bulwark_;
   const double volume = std::clamp(y(idx::deck_water), 0.0, capacity);
   const double room = std::clamp((capacity - y(idx::deck_water)) / (0.05 * capacity), 0.0, 1.0);
+  // On a heeled deck the last water is a wedge whose depth grows as sqrt(V), so the ports' drain
+  // would have an unbounded dV'/dV at V = 0 (a stiff mode for any explicit method and a Jacobian
+  // that depends on the difference step). Below kDrainVolume the drain fades out smoothly
+  // (s^2 (3 - 2 s), s = V / kDrainVolume: zero slope at V = 0, so the rate is C1 there), and
+  // 0.1 m^3 (100 kg) left on deck weighs nothing that matters.
+  const double s_drain = std::min(1.0, volume / kDrainVolume);
+  const double drain = s_drain * s_drain * (3 - 2 * s_drain);
   const WellWater w = well_water(breadth_, length_, volume, y(idx::phi));
   const wave::Kinematics kin(sea);
   const double dx = length_ / kSamples;
@@ -122,8 +129,8 @@ WaterOnDeck::Result WaterOnDeck::evaluate(const wave::WaveField& sea, double t,
       // Freeing ports at deck level: an orifice between the water on deck and the sea outside
       // (a port partly out of the water is treated as submerged), with non-return flaps: out
       // only (6.2; the sea comes in over the bulwark top).
-      r.rate += std::min(0.0, orifice_flow(kOrificeCd, port_per_sample,
-                                           std::max(above, 0.0) - inside, g_));
+      r.rate += drain * std::min(0.0, orifice_flow(kOrificeCd, port_per_sample,
+                                                   std::max(above, 0.0) - inside, g_));
       sea_above[s] = std::clamp(above, 0.0, bulwark_);
     }
     // The well's volume under the sea surface at this station (linear across the deck).

@@ -44,6 +44,7 @@ class WaterOnDeck {
   static constexpr double kWeirCd = 0.62;     // sharp-crested weir, 6.2 (0.60-0.62; Francis 0.623)
   static constexpr double kOrificeCd = 0.6;   // sharp-edged orifice, 6.2
   static constexpr int kSamples = 16;         // stations along each side of the well
+  static constexpr double kDrainVolume = 0.1;  // [m^3] below it the ports' drain fades out
 
   WaterOnDeck() = default;
   // `cg`: G in hull coordinates (x fwd of AP, z above base). Inactive without a bulwark.

@@ -151,7 +151,7 @@ if [ ${#MPIRUN[@]} -gt 0 ]; then
 fi
 
 # 7. failure = broaching (refused before the run summary had mechanism flags; now a feature): on
-# scenarios/capsize.ini, 7 m/s surf-rides from 10.0 s and broaches at 39.5 s; 3 m/s capsizes at
+# scenarios/capsize.ini, 7 m/s surf-rides from 10.0 s and broaches at 39.4 s; 3 m/s capsizes at
 # 19.3 s without broaching. 42 s each, 0.2 s of CPU. Each row's verdict and flag times are those
 # of shipsim-log summary --json on the case's own log (the same analysis on the same states).
 printf '[campaign]\nscenario = %s\nseeds = 1\nexposure_s = 42\nfailure = broaching\n[axes]\ninitial.speed_mps = 7, 3\n' \
@@ -173,11 +173,11 @@ import json, sys
 m = json.load(open(sys.argv[1]))["mechanism"]
 f = sys.argv[2].split(",")
 t = lambda s: None if s == "" else float(s)
-want_broach = sys.argv[3] == "0"  # 7 m/s broaches at 39.5 s; 3 m/s capsizes without broaching
+want_broach = sys.argv[3] == "0"  # 7 m/s broaches at 39.4 s; 3 m/s capsizes without broaching
 ok = (m["broaching"] == want_broach and (f[5] == "1") == m["broaching"]
       and t(f[6]) == m["broaching_time_s"] and t(f[9]) == m["broaching_time_s"]
       and t(f[8]) == m["surf_riding_time_s"] and (f[7] == "1") == m["capsize"]
-      and (not want_broach or abs(m["broaching_time_s"] - 39.5) < 0.051))
+      and (not want_broach or abs(m["broaching_time_s"] - 39.4) < 0.051))
 if not ok: print("mechanism", m, "row", f, file=sys.stderr)
 sys.exit(0 if ok else 1)
 PY

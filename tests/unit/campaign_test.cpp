@@ -182,7 +182,7 @@ TEST(CampaignPlan, BadPlansNameTheFileTheKeyAndWhatIsAllowed) {
 // failure = broaching / surf_riding (refused before the run summary had these flags; now a
 // feature): a case's verdict and time are those of shipsim-log summary on the case's own log,
 // the same analysis (logger/manoeuvres.cpp) on the same states. scenarios/capsize.ini surf-rides
-// from 10.0 s and broaches at 39.5 s; 42 s of it take 0.2 s.
+// from 10.0 s and broaches at 39.4 s; 42 s of it take 0.2 s.
 TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
   const fs::path d = temp_dir("mechanism");
   for (const std::string failure : {"broaching", "surf_riding"}) {
@@ -203,9 +203,9 @@ TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
     ASSERT_TRUE(s.manoeuvres.surf_riding_t && s.manoeuvres.broaching_t);
     EXPECT_EQ(r.surf_riding_time_s, *s.manoeuvres.surf_riding_t);
     EXPECT_EQ(r.broaching_time_s, *s.manoeuvres.broaching_t);
-    EXPECT_NEAR(r.broaching_time_s, 39.5, 0.051);  // scenarios/capsize.ini's header
+    EXPECT_NEAR(r.broaching_time_s, 39.4, 0.051);  // scenarios/capsize.ini's header
     EXPECT_NEAR(r.surf_riding_time_s, 10.0, 0.051);
-    EXPECT_FALSE(r.capsized);  // capsizes at 43.9 s, after the exposure
+    EXPECT_FALSE(r.capsized);  // capsizes at 43.8 s, after the exposure
   }
   fs::remove_all(d);
 }

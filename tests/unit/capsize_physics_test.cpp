@@ -146,7 +146,12 @@ TEST(CapsizePhysics, SteadyTurnHeelsOutwardAsTheClassicFormula) {
 TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
   for (const std::string prop : {"propeller", "constant-thrust"}) {
     const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6",
-                                             "propulsion.model=" + prop});
+                                             "propulsion.model=" + prop,
+         // The propulsion models alone: in this wave (crest 0.86 m over a 0.42 m freeboard) the
+         // bulwark's dry well and the water it ships (issue 12, decks) slow the ship on average
+         // (mean gain -0.06 / -0.13 m/s with them), so the speed gained on the down-slope, which
+         // this test compares, is the bare hull's.
+         "forces.water_on_deck=off"});
     HullModel calm(c), waves(c);
     // lambda = L = 34.5 m following sea, H/lambda = 1/10 (the capsize scenario's wave).
     const double lambda = 34.5, H = 3.45;
@@ -234,7 +239,12 @@ TEST(CapsizePhysics, FollowingSeaSurgeGainIsSmallerAtConstantRevolutions) {
         std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/capsize.ini",
         {"wave.relative_heading_deg=0", "wave.height_m=1.725", "initial.speed_mps=5.5",
          "autopilot.law=fixed", "autopilot.rudder_deg=0", "integrator.t_end=120",
-         "propulsion.model=" + prop});
+         "propulsion.model=" + prop,
+         // The propulsion models alone: in this wave (crest 0.86 m over a 0.42 m freeboard) the
+         // bulwark's dry well and the water it ships (issue 12, decks) slow the ship on average
+         // (mean gain -0.06 / -0.13 m/s with them), so the speed gained on the down-slope, which
+         // this test compares, is the bare hull's.
+         "forces.water_on_deck=off"});
     const auto states = run(c);
     // Over the last 60 s: correlation of the surge acceleration with the wave slope under G
     // (down-slope: the surface falls ahead, d zeta/dx < 0 along the ship's heading).
