@@ -1,7 +1,8 @@
 // shipsim-force-bench: microseconds per force evaluation against the number of hull sections and
 // wave components. For every case it times HullModel::force, PressureIntegrator::integrate alone
-// and the straightforward reference integrate_reference (the kernel before optimisation), each on
-// one state repeated and on a batch of 14 different states (the size of a finite-difference
+// (also with the former scalar search for cut triangles, PressureIntegrator::CutSearch::scalar, the
+// kernel before the bit-mask search) and the straightforward reference integrate_reference (the
+// kernel before optimisation), each on one state repeated and on a batch of 14 different states (the size of a finite-difference
 // Jacobian request). Times are the thread's CPU time; every figure is the median over --repeats repetitions,
 // and repetitions run the cases in turn, so a busy machine slows every case alike and the ratios
 // stay meaningful.
@@ -106,21 +107,27 @@ struct Case {
   int stations = 0, components = 0, vertices = 0, triangles = 0;
   std::unique_ptr<HullModel> model;
   std::unique_ptr<hull::PressureIntegrator> pressure;
+  std::unique_ptr<hull::PressureIntegrator> pressure_scalar;  // the former cut-triangle search
   wave::WaveField field;
   std::vector<StateVector> y;
   std::vector<hull::Pose> pose;
   // Timings per repetition [us per state].
-  enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kNum };
+  enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kScalar, kScalarBatch, kNum };
   std::vector<double> us[kNum];
   long count[kNum] = {};  // evaluations per repetition (calibrated)
 };
 
 volatile double g_sink = 0;  // keeps the results alive
 
+bool is_batch(int q) {
+  return q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch ||
+         q == Case::kScalarBatch;
+}
+
 // One evaluation (one state, or the whole batch) of quantity q.
 void evaluate(Case& c, int q, int& next) {
   double sum = 0;
-  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  const bool batch = is_batch(q);
   const int n = batch ? kBatch : 1;
   for (int k = 0; k < n; ++k) {
     const auto i = static_cast<size_t>(batch ? k : 0);
@@ -131,6 +138,8 @@ void evaluate(Case& c, int q, int& next) {
       hull::PressureForce pf;
       if (q == Case::kFast || q == Case::kFastBatch) {
         c.pressure->integrate(c.field, t, c.pose[i], pf);
+      } else if (q == Case::kScalar || q == Case::kScalarBatch) {
+        c.pressure_scalar->integrate(c.field, t, c.pose[i], pf);
       } else {
         c.pressure->integrate_reference(c.field, t, c.pose[i], pf);
       }
@@ -153,7 +162,7 @@ double time_once(Case& c, int q, long count) {
   const double t0 = cpu_us();
   for (long i = 0; i < count; ++i) evaluate(c, q, next);
   const double us = cpu_us() - t0;
-  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  const bool batch = is_batch(q);
   return us / static_cast<double>(count * (batch ? kBatch : 1));
 }
 
@@ -208,6 +217,8 @@ int main(int argc, char** argv) {
         c.field = sea(nc);
         c.model->set_wave_field(c.field);
         c.pressure = std::make_unique<hull::PressureIntegrator>(c.model->hydrostatics().mesh());
+        c.pressure_scalar = std::make_unique<hull::PressureIntegrator>(*c.pressure);
+        c.pressure_scalar->set_cut_search(hull::PressureIntegrator::CutSearch::scalar);
         c.vertices = static_cast<int>(c.pressure->mesh().vertices.size());
         c.triangles = static_cast<int>(c.pressure->mesh().triangles.size());
         c.y = states(*c.model);
@@ -215,7 +226,8 @@ int main(int argc, char** argv) {
         cases.push_back(std::move(c));
       }
     }
-    std::vector<int> quantities = {Case::kForce, Case::kForceBatch, Case::kFast, Case::kFastBatch};
+    std::vector<int> quantities = {Case::kForce,  Case::kForceBatch,  Case::kFast,
+                                   Case::kFastBatch, Case::kScalar, Case::kScalarBatch};
     if (reference) {
       quantities.push_back(Case::kRef);
       quantities.push_back(Case::kRefBatch);
@@ -223,7 +235,7 @@ int main(int argc, char** argv) {
     // Calibrate the evaluations per repetition from a first timing (also the warm-up).
     for (auto& c : cases) {
       for (int q : quantities) {
-        const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+        const bool batch = is_batch(q);
         const double us = time_once(c, q, 1) * (batch ? kBatch : 1);
         const double again = time_once(c, q, 1) * (batch ? kBatch : 1);
         c.count[q] = std::max(1L, static_cast<long>(rep_ms * 1e3 / std::min(us, again)));
@@ -264,6 +276,8 @@ int main(int argc, char** argv) {
         j.key("integrate_us").value(median(c.us[Case::kFast]));
         j.key("integrate_batch_us").value(median(c.us[Case::kFastBatch]));
         j.key("cost_vs_baseline").value(median(c.us[Case::kFast]) / base_us);
+        j.key("integrate_scalar_search_us").value(median(c.us[Case::kScalar]));
+        j.key("integrate_scalar_search_batch_us").value(median(c.us[Case::kScalarBatch]));
         if (reference) {
           j.key("reference_us").value(median(c.us[Case::kRef]));
           j.key("reference_batch_us").value(median(c.us[Case::kRefBatch]));
@@ -279,14 +293,15 @@ int main(int argc, char** argv) {
     } else {
       std::printf("%s, kernel %s, median of %d, batch of %d; us per state\n", hull.c_str(),
                   hull::PressureIntegrator::kernel_instruction_set(), repeats, kBatch);
-      std::printf("%8s %6s %8s %9s %9s %9s %9s %9s %9s %8s\n", "sections", "comps", "force",
-                  "force/b", "integ", "integ/b", "ref", "ref/b", "speedup", "vs base");
+      std::printf("%8s %6s %8s %9s %9s %9s %9s %9s %9s %9s %8s\n", "sections", "comps", "force",
+                  "force/b", "integ", "integ/b", "scalar", "ref", "ref/b", "speedup", "vs base");
       for (const auto& c : cases) {
         const double ref = reference ? median(c.us[Case::kRef]) : NAN;
         const double refb = reference ? median(c.us[Case::kRefBatch]) : NAN;
-        std::printf("%8d %6d %8.2f %9.2f %9.2f %9.2f %9.1f %9.1f %9.1f %8.2f\n", c.stations,
-                    c.components, median(c.us[Case::kForce]), median(c.us[Case::kForceBatch]),
-                    median(c.us[Case::kFast]), median(c.us[Case::kFastBatch]), ref, refb,
+        std::printf("%8d %6d %8.2f %9.2f %9.2f %9.2f %9.2f %9.1f %9.1f %9.1f %8.2f\n",
+                    c.stations, c.components, median(c.us[Case::kForce]),
+                    median(c.us[Case::kForceBatch]), median(c.us[Case::kFast]),
+                    median(c.us[Case::kFastBatch]), median(c.us[Case::kScalar]), ref, refb,
                     ref / median(c.us[Case::kFast]), median(c.us[Case::kFast]) / base_us);
       }
     }

@@ -20,12 +20,16 @@ str() { grep -o "\"$1\":\"[^\"]*\"" <<< "$2" | head -n 1 | cut -d'"' -f4; }
 all=$(cat "$tmp/bench.json")
 grep -o '{"stations":[^}]*"vertices"[^}]*}' "$tmp/bench.json" > "$tmp/cases"
 
-speed_rows="" ref_rows=""
+speed_rows="" ref_rows="" search_rows=""
 while read -r c; do
   speed_rows+=$(awk -v s="$(num stations "$c")" -v n="$(num components "$c")" -v v="$(num vertices "$c")" \
     -v t="$(num triangles "$c")" -v f="$(num force_us "$c")" -v fb="$(num force_batch_us "$c")" \
     -v i="$(num integrate_us "$c")" -v ib="$(num integrate_batch_us "$c")" -v r="$(num cost_vs_baseline "$c")" \
     'BEGIN { printf "| %d | %d | %d / %d | %.2f | %.2f | %.2f | %.2f | %.2f |", s, n, v, t, f, fb, i, ib, r }')$'\n'
+  search_rows+=$(awk -v s="$(num stations "$c")" -v n="$(num components "$c")" \
+    -v o="$(num integrate_scalar_search_us "$c")" -v ob="$(num integrate_scalar_search_batch_us "$c")" \
+    -v i="$(num integrate_us "$c")" -v ib="$(num integrate_batch_us "$c")" \
+    'BEGIN { printf "| %d | %d | %.2f | %.2f | %.2f | %.2f | %.3f | %.3f |", s, n, o, ob, i, ib, i / o, ib / ob }')$'\n'
   ref_rows+=$(awk -v s="$(num stations "$c")" -v n="$(num components "$c")" \
     -v r="$(num reference_us "$c")" -v rb="$(num reference_batch_us "$c")" \
     -v i="$(num integrate_us "$c")" -v ib="$(num integrate_batch_us "$c")" \
@@ -69,6 +73,17 @@ mkdir -p "$(dirname "$out")"
   echo "Baseline: 41 sections, 1 component, \`integrate\` on one state, in the same run."
   echo "Marginal cost: $per_component µs per wave component (41 sections, 1 → 200 components);"
   echo "$per_section µs per section with 1 component and $per_section_200 µs per section with 200 (21 → 81 sections)."
+  echo
+  echo "## The cut-triangle search: bit masks against the former scalar search"
+  echo
+  echo "\`integrate\` with \`PressureIntegrator::CutSearch::scalar\` (wet corners of every quad summed byte by"
+  echo "byte) and with the default bit-mask search (64 quads of a ring row per word operation); both hand"
+  echo "the same triangles to the correction in the same order, so their results are bit-identical"
+  echo "(\`hull_kernel_test\`)."
+  echo
+  echo "| sections | components | scalar search, one [µs] | scalar search, batch [µs] | masks, one [µs] | masks, batch [µs] | masks / scalar, one | masks / scalar, batch |"
+  echo "|---|---|---|---|---|---|---|---|"
+  printf '%s' "$search_rows"
   echo
   echo "## Against the reference kernel (\`PressureIntegrator::integrate_reference\`, the scalar code it replaced)"
   echo

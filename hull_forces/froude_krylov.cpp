@@ -112,6 +112,8 @@ struct PressureIntegrator::Kernel {
   kernel::CutBlock blocks[2];
   std::array<double, 13 * kernel::kLanes> lanes;
   std::vector<std::uint8_t> quad_sum;  // of one ring row, whole 8-byte words (the tail stays 0)
+  std::vector<std::uint64_t> wet_bits;  // bit i: vertex i wet (two zero words past the padding)
+  bool scalar_search = false;           // PressureIntegrator::CutSearch::scalar
   void correct_cuts();
 };
 
@@ -181,6 +183,7 @@ PressureIntegrator::Kernel::Kernel(const HullMesh& m) : nv(m.vertices.size()) {
   dyn.assign(padded, 0.0);
   wet.assign(padded, 0);
   quad_sum.assign((static_cast<std::size_t>(std::max(nsec, 1)) + 7) / 8 * 8, 0);
+  wet_bits.assign(padded / 64 + 2, 0);
   for (AlignedVector* a : {&u0, &kx, &ky, &amp, &kl, &inv}) a->assign(kernel::kMaxComponents, 0.0);
   dir.assign(kernel::kMaxComponents, std::nan(""));
   cos_dir.assign(kernel::kMaxComponents, 1.0);
@@ -230,6 +233,18 @@ kernel::Components PressureIntegrator::Kernel::prepare(const wave::WaveField& fi
   return k;
 }
 
+namespace {
+
+// 64 bits of `bits` from bit `pos` on (the array holds a word past the last one read).
+inline std::uint64_t bits_at(const std::uint64_t* bits, std::size_t pos) {
+  const std::size_t word = pos / 64;
+  const unsigned shift = static_cast<unsigned>(pos % 64);
+  const std::uint64_t lo = bits[word] >> shift;
+  return shift == 0 ? lo : lo | bits[word + 1] << (64 - shift);
+}
+
+}  // namespace
+
 // Finds the triangles the surface cuts and corrects them with the vectorised kernel
 // (pressure_kernel.hpp), each rotated so that corner 0 is the single wet or single dry corner,
 // exactly as integrate_reference does.
@@ -268,31 +283,69 @@ void PressureIntegrator::Kernel::correct_cuts() {
     b.area[l] = tri_area[t];
     if (filled[kind] == kernel::kLanes) run(kind);
   };
-  if (rings) {
-    // A quad between sections is cut iff its four corners are neither all wet nor all dry.
-    const auto ns = static_cast<std::size_t>(nsec);
-    std::uint8_t* q = quad_sum.data();
-    for (int r = 0; r < ring; ++r) {
-      const std::uint8_t* a = wet_of + static_cast<std::size_t>(r) * ns;
-      const std::uint8_t* b = wet_of + static_cast<std::size_t>((r + 1) % ring) * ns;
-      for (std::size_t j = 0; j + 1 < ns; ++j) {
-        q[j] = static_cast<std::uint8_t>(a[j] + a[j + 1] + b[j] + b[j + 1]);
+  if (rings && !scalar_search) {
+    // Bit i of wet_bits: vertex i wet, packed 8 bytes (0 or 1 each) at a time: the product puts
+    // byte k's low bit at bit 56 + k, with no carries.
+    const std::size_t groups = padded / 8;
+    for (std::size_t w64 = 0; 8 * w64 < groups; ++w64) {
+      std::uint64_t packed = 0;
+      for (std::size_t k = 0; k < 8 && 8 * w64 + k < groups; ++k) {
+        std::uint64_t bytes;
+        std::memcpy(&bytes, wet_of + 8 * (8 * w64 + k), sizeof bytes);
+        packed |= ((bytes * 0x0102040810204080ull) >> 56) << (8 * k);
       }
-      for (std::size_t j0 = 0; j0 + 1 < ns; j0 += 8) {
-        std::uint64_t word;
-        std::memcpy(&word, q + j0, sizeof word);
-        word &= 0x0303030303030303ull;  // sums 1, 2, 3: cut; 0 and 4 are not
-        while (word) {
-          const int byte = __builtin_ctzll(word) / 8;
-          word &= ~(0xffull << (8 * byte));
-          const int t0 = 2 * ((static_cast<int>(j0) + byte) * ring + r);
+      wet_bits[w64] = packed;
+    }
+    // Quad (ring position r, section j) has corners j, j + 1 of rows r and r + 1 (kernel order:
+    // row r holds vertices r nsec ... r nsec + nsec - 1); it is cut iff they are neither all wet
+    // nor all dry. 63 quads of a row per step (64 bits of each row).
+    const auto ns = static_cast<std::size_t>(nsec);
+    const std::uint64_t* bits = wet_bits.data();
+    for (int r = 0; r < ring; ++r) {
+      const std::size_t a0 = static_cast<std::size_t>(r) * ns;
+      const std::size_t b0 = static_cast<std::size_t>((r + 1) % ring) * ns;
+      for (std::size_t j0 = 0; j0 + 1 < ns; j0 += 63) {
+        const std::size_t nq = std::min<std::size_t>(63, ns - 1 - j0);
+        const std::uint64_t a = bits_at(bits, a0 + j0), b = bits_at(bits, b0 + j0);
+        const std::uint64_t any = a | b | a >> 1 | b >> 1, all = a & b & a >> 1 & b >> 1;
+        std::uint64_t cut = (any & ~all) & ((std::uint64_t{1} << nq) - 1);
+        while (cut) {
+          const int j = __builtin_ctzll(cut) + static_cast<int>(j0);
+          cut &= cut - 1;
+          const int t0 = 2 * (j * ring + r);
           consider(t0);
           consider(t0 + 1);
         }
       }
     }
+    for (int e : extra) consider(e);
+  } else {
+    if (rings) {
+      // A quad between sections is cut iff its four corners are neither all wet nor all dry.
+      const auto ns = static_cast<std::size_t>(nsec);
+      std::uint8_t* q = quad_sum.data();
+      for (int r = 0; r < ring; ++r) {
+        const std::uint8_t* a = wet_of + static_cast<std::size_t>(r) * ns;
+        const std::uint8_t* b = wet_of + static_cast<std::size_t>((r + 1) % ring) * ns;
+        for (std::size_t j = 0; j + 1 < ns; ++j) {
+          q[j] = static_cast<std::uint8_t>(a[j] + a[j + 1] + b[j] + b[j + 1]);
+        }
+        for (std::size_t j0 = 0; j0 + 1 < ns; j0 += 8) {
+          std::uint64_t word;
+          std::memcpy(&word, q + j0, sizeof word);
+          word &= 0x0303030303030303ull;  // sums 1, 2, 3: cut; 0 and 4 are not
+          while (word) {
+            const int byte = __builtin_ctzll(word) / 8;
+            word &= ~(0xffull << (8 * byte));
+            const int t0 = 2 * ((static_cast<int>(j0) + byte) * ring + r);
+            consider(t0);
+            consider(t0 + 1);
+          }
+        }
+      }
+    }
+    for (int e : extra) consider(e);
   }
-  for (int e : extra) consider(e);
   for (int kind = 0; kind < 2; ++kind) {
     if (filled[kind] > 0) run(kind);
   }
@@ -322,6 +375,10 @@ PressureIntegrator& PressureIntegrator::operator=(PressureIntegrator&&) noexcept
 PressureIntegrator::~PressureIntegrator() = default;
 
 const char* PressureIntegrator::kernel_instruction_set() { return kernel::table().name; }
+
+void PressureIntegrator::set_cut_search(CutSearch search) {
+  kernel_->scalar_search = search == CutSearch::scalar;
+}
 
 void PressureIntegrator::integrate(const wave::WaveField& field, double t, const Pose& pose,
                                    PressureForce& out) {

@@ -56,6 +56,12 @@ class PressureIntegrator {
   const HullMesh& mesh() const { return mesh_; }
   // The instruction set the vertex pass runs with on this CPU (for benchmark reports).
   static const char* kernel_instruction_set();
+  // How integrate() finds the triangles the surface cuts: from bit masks of the wet vertices, 64
+  // quads of a ring row per word operation (the default), or by classifying the corners of every
+  // quad one byte at a time (the former search, kept for tests and the benchmark). Both hand the
+  // cut triangles to the correction in the same order, so the results are bit-identical.
+  enum class CutSearch { masks, scalar };
+  void set_cut_search(CutSearch search);
 
  private:
   struct Kernel;  // vertex data in kernel order, weights and scratch (froude_krylov.cpp)

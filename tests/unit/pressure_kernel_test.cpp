@@ -204,3 +204,49 @@ TEST_F(PressureKernel, DeterministicAndAllocationFree) {
   EXPECT_EQ(fa.wave_moment, fc.wave_moment);
   EXPECT_EQ(fa.wetted_area, fc.wetted_area);
 }
+
+// The cut-triangle search by bit masks (the default) against the former scalar search: they must
+// hand the same triangles to the correction in the same order, so the results are bit-identical
+// (not merely close). Random poses with heavy heel, capsized and emerging or submerged hulls, on
+// ring meshes of fewer and more than 64 sections (one and several 63-quad words per ring row),
+// and an unstructured mesh (no rings: every triangle classified).
+TEST_F(PressureKernel, MaskCutSearchIsBitIdenticalToScalarSearch) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Ship shuffled = ship("../hulls/fishing_vessel.hull", 21, 10);
+  std::shuffle(shuffled.mesh.triangles.begin(), shuffled.mesh.triangles.end(), rng);
+  const Ship ships[] = {ship("../hulls/fishing_vessel.hull", 41, 16),
+                        ship("../hulls/fishing_vessel.hull", 81, 16),
+                        ship("../hulls/fishing_vessel.hull", 130, 8),
+                        ship("box:L=40,B=8,D=4,T=2", 21, 12), shuffled};
+  const wave::WaveField seas[] = {wave::WaveField{},
+                                  wave::regular_wave(2.0, 9.0, 0.5 * kPi, 0.3, 0, 0, 0, 0),
+                                  random_sea(rng, 30, 4.0)};
+  int compared = 0, cut = 0;
+  for (const Ship& s : ships) {
+    PressureIntegrator masks(s.mesh), scalar(s.mesh);
+    scalar.set_cut_search(PressureIntegrator::CutSearch::scalar);
+    for (const auto& sea : seas) {
+      for (int i = 0; i < 30; ++i) {
+        Pose p;
+        p.position = Eigen::Vector3d(200 * u(rng), 200 * u(rng), 1.5 * s.draft * u(rng));
+        p.phi = i % 3 == 0 ? kPi * u(rng) : 0.9 * u(rng);  // a third anywhere up to capsized
+        p.theta = 0.15 * u(rng);
+        p.psi = kPi * u(rng);
+        const double t = 100.0 * (1.0 + u(rng));
+        PressureForce a, b;
+        masks.integrate(sea, t, p, a);
+        scalar.integrate(sea, t, p, b);
+        EXPECT_EQ(a.static_force, b.static_force) << i;
+        EXPECT_EQ(a.static_moment, b.static_moment) << i;
+        EXPECT_EQ(a.wave_force, b.wave_force) << i;
+        EXPECT_EQ(a.wave_moment, b.wave_moment) << i;
+        EXPECT_EQ(a.wetted_area, b.wetted_area) << i;
+        ++compared;
+        cut += a.wetted_area > 0 && a.wetted_area < 0.999 * s.area;
+      }
+    }
+  }
+  // Most poses cut the hull (the rest are dry or submerged: those must agree too).
+  EXPECT_GT(cut, compared / 2);
+}
