@@ -7,7 +7,7 @@
 // polynomials below, so no relaxed-math flag is needed and nothing depends on errno or rounding
 // modes. Everything but the tables has internal linkage.
 #include <cstdint>
-#if defined(__AVX2__)
+#if defined(__AVX512F__)
 #include <immintrin.h>  // gathers only; its inline functions are always inlined (gnu_inline)
 #endif
 
@@ -90,15 +90,14 @@ template <bool kEstrin>
 }
 
 // base[idx[l]] for the W lanes (the masked gathers: the unmasked ones trip GCC 12's
-// -Wuninitialized inside the intrinsics header).
+// -Wuninitialized inside the intrinsics header). At W = 4 scalar loads: the 18 AVX2 gathers of a
+// cut block (vgatherdpd) cost the cut correction 30 % more than four loads and inserts each on
+// the AMD Zen 3 this was measured on (perf, relative to the unchanged vertex pass); the values
+// loaded, hence the results, are the same.
 [[gnu::always_inline]] inline vd gather(const double* base, const std::int32_t* idx) {
 #if SHIPSIM_KERNEL_WIDTH == 8 && defined(__AVX512F__)
   const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
   return __builtin_bit_cast(vd, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, i, base, 8));
-#elif SHIPSIM_KERNEL_WIDTH == 4 && defined(__AVX2__)
-  const __m128i i = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx));
-  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  return __builtin_bit_cast(vd, _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, i, all, 8));
 #else
   double v[W];
   for (int l = 0; l < W; ++l) v[l] = base[idx[l]];
