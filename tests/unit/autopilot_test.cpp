@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "in_process_run.hpp"
 #include "inprocess.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
@@ -248,15 +249,6 @@ TEST(MakeLaw, BuildsEachLawFromTheScenario) {
 
 namespace {
 
-// Records the states of an in-process run.
-struct StateLog final : Recorder {
-  std::vector<StateSample> states;
-  void run_info(const RunSettings&, const Config&) override {}
-  void state(const StateSample& s) override { states.push_back(s); }
-  void stats(const IntervalStats&) override {}
-  void event(const RunEvent&) override {}
-};
-
 struct ZigZagTrial {
   std::vector<double> overshoots_deg;
   int reversals = 0;
@@ -270,34 +262,28 @@ ZigZagTrial zigzag_trial(double angle_deg) {
       std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini",
       {"wave.type=none", "autopilot.law=zigzag", "autopilot.zigzag_rudder_deg=" + a,
        "autopilot.zigzag_start_s=5", "integrator.t_end=300"});
-  hull::HullModel model(config);
-  model.set_wave_field(wave::from_config(config));
-  InProcessForces forces(model);
-  auto law = make_law(config);
-  InProcessRudder rudder(*law, nullptr);
-  StateLog log;
-  const RunResult r =
-      run_simulation(RunSettings::from_config(config), config, model.properties(), forces, rudder, log);
+  RunResult r;
+  const std::vector<StateSample> states = shipsim::testing::run_in_process(config, &r);
   EXPECT_EQ(r.exit_code, 0) << r.error;
   ZigZagTrial out;
   std::vector<double> t, psi, reversal_times;
   const double z = deg2rad(angle_deg);
-  for (std::size_t i = 0; i < log.states.size(); ++i) {
-    const StateSample& s = log.states[i];
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const StateSample& s = states[i];
     t.push_back(s.t);
     psi.push_back(s.y(idx::psi));
     out.max_rudder_deg = std::max(out.max_rudder_deg, std::abs(rad2deg(s.y(idx::delta))));
     if (i > 0) {
-      const double rate = (s.y(idx::delta) - log.states[i - 1].y(idx::delta)) / (s.t - log.states[i - 1].t);
+      const double rate = (s.y(idx::delta) - states[i - 1].y(idx::delta)) / (s.t - states[i - 1].t);
       out.max_rate_degps = std::max(out.max_rate_degps, std::abs(rad2deg(rate)));
     }
     // The command held over (t_(i-1), t_i] was chosen at t_(i-1); the one chosen at t_i is the
     // next sample's rudder_cmd. A reversal at t_i: deviation at t_i beyond the threshold, at
     // t_(i-1) not.
-    if (i + 1 < log.states.size() && i > 0 && s.t >= 5.0 &&
-        log.states[i + 1].rudder_cmd * s.rudder_cmd < 0) {
+    if (i + 1 < states.size() && i > 0 && s.t >= 5.0 &&
+        states[i + 1].rudder_cmd * s.rudder_cmd < 0) {
       reversal_times.push_back(s.t);
-      const double dev = wrap_angle(s.y(idx::psi)), prev = wrap_angle(log.states[i - 1].y(idx::psi));
+      const double dev = wrap_angle(s.y(idx::psi)), prev = wrap_angle(states[i - 1].y(idx::psi));
       const double side = s.rudder_cmd > 0 ? 1 : -1;
       if (!(side * dev >= z && side * prev < z)) out.switched_on_threshold = false;
     }

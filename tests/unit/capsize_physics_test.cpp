@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "in_process_run.hpp"
 #include "inprocess.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
@@ -23,25 +24,11 @@ using namespace shipsim::hull;
 namespace {
 const std::string kDefault = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
 
-struct StateLog final : Recorder {
-  std::vector<StateSample> states;
-  void run_info(const RunSettings&, const Config&) override {}
-  void state(const StateSample& s) override { states.push_back(s); }
-  void stats(const IntervalStats&) override {}
-  void event(const RunEvent&) override {}
-};
-
 std::vector<StateSample> run(const Config& config) {
-  HullModel model(config);
-  model.set_wave_field(wave::from_config(config));
-  InProcessForces forces(model);
-  auto law = autopilot::make_law(config);
-  InProcessRudder rudder(*law, nullptr);
-  StateLog log;
-  const RunResult r = run_simulation(RunSettings::from_config(config), config, model.properties(),
-                                     forces, rudder, log);
+  RunResult r;
+  std::vector<StateSample> states = shipsim::testing::run_in_process(config, &r);
   EXPECT_EQ(r.exit_code, 0) << r.error;
-  return log.states;
+  return states;
 }
 
 StateVector at_rest(const HullModel& m, double u) {

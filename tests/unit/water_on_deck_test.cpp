@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "in_process_run.hpp"
 #include "inprocess.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
@@ -28,7 +29,7 @@ const std::string kSource = SHIPSIM_SOURCE_DIR;
 constexpr double kG = wave::kGravity, kRho = wave::kWaterDensity;
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -42,24 +43,7 @@ std::string box_hull(const std::string& extra) {
   return s.str();
 }
 
-struct StateLog final : Recorder {
-  std::vector<StateSample> states;
-  void run_info(const RunSettings&, const Config&) override {}
-  void state(const StateSample& s) override { states.push_back(s); }
-  void stats(const IntervalStats&) override {}
-  void event(const RunEvent&) override {}
-};
-
-std::vector<StateSample> run(const Config& config) {
-  HullModel model(config);
-  model.set_wave_field(wave::from_config(config));
-  InProcessForces forces(model);
-  auto law = autopilot::make_law(config);
-  InProcessRudder rudder(*law, nullptr);
-  StateLog log;
-  run_simulation(RunSettings::from_config(config), config, model.properties(), forces, rudder, log);
-  return log.states;
-}
+std::vector<StateSample> run(const Config& config) { return shipsim::testing::run_in_process(config); }
 }  // namespace
 
 // 6.2 verification: Francis weir L 4 m, H 0.36 m, L_e = L - 0.2 H -> 1.56 m^3/s (Francis' 1.84 is
