@@ -132,6 +132,24 @@ void differences(JsonWriter& j, const std::array<std::optional<double>, kNumSign
 
 }  // namespace
 
+void write_outcome_fields(JsonWriter& j, const MethodResult& m) {
+  j.key("error").value_or_null(m.error.empty() ? std::nullopt : std::optional<std::string>(m.error));
+  j.key("capsize_time_s")
+      .value_or_null(m.capsized ? std::optional<double>(m.capsize_time_s) : std::nullopt);
+}
+
+void write_stiffness_fields(JsonWriter& j, const MethodResult& m) {
+  j.key("stiff_detected_eigen").value(m.stiff_eigen);
+  j.key("stiff_detected_beta").value(m.stiff_beta);
+  j.key("stiff_eigen_first_t_s")
+      .value_or_null(m.stiff_eigen ? std::optional<double>(m.stiff_eigen_first_t_s) : std::nullopt);
+  j.key("stiff_beta_first_t_s")
+      .value_or_null(m.stiff_beta ? std::optional<double>(m.stiff_beta_first_t_s) : std::nullopt);
+  j.key("stiff_eigen_steps").value(m.stiff_eigen_steps);
+  j.key("stiff_beta_steps").value(m.stiff_beta_steps);
+  j.key("max_h_lambda").value(m.max_h_lambda);
+}
+
 void write_json(const Study& s, std::ostream& out) {
   JsonWriter j(out);
   j.begin_object();
@@ -153,19 +171,9 @@ void write_json(const Study& s, std::ostream& out) {
     j.key("transport").value(m.transport);
     j.key("h_s").value(m.h);
     j.key("adaptive").value(m.adaptive);
-    j.key("error").value_or_null(m.error.empty() ? std::nullopt : std::optional<std::string>(m.error));
-    j.key("capsize_time_s")
-        .value_or_null(m.capsized ? std::optional<double>(m.capsize_time_s) : std::nullopt);
+    write_outcome_fields(j, m);
     j.key("capsize_time_half_h_s").value_or_null(m.capsize_time_half_h_s);
-    j.key("stiff_detected_eigen").value(m.stiff_eigen);
-    j.key("stiff_detected_beta").value(m.stiff_beta);
-    j.key("stiff_eigen_first_t_s")
-        .value_or_null(m.stiff_eigen ? std::optional<double>(m.stiff_eigen_first_t_s) : std::nullopt);
-    j.key("stiff_beta_first_t_s")
-        .value_or_null(m.stiff_beta ? std::optional<double>(m.stiff_beta_first_t_s) : std::nullopt);
-    j.key("stiff_eigen_steps").value(m.stiff_eigen_steps);
-    j.key("stiff_beta_steps").value(m.stiff_beta_steps);
-    j.key("max_h_lambda").value(m.max_h_lambda);
+    write_stiffness_fields(j, m);
     j.key("switches").value_or_null(m.switches >= 0 ? std::optional<int>(m.switches) : std::nullopt);
     j.key("wall_s").value(m.wall_median_s);
     j.key("wall_s_repeats").begin_array();

@@ -151,19 +151,9 @@ void write_sweep_json(const Sweep& s, std::ostream& out) {
     j.key("method").value(m.method);
     j.key("h_s").value(m.h);
     j.key("adaptive").value(m.adaptive);
-    j.key("error").value_or_null(m.error.empty() ? std::nullopt : std::optional<std::string>(m.error));
-    j.key("capsize_time_s")
-        .value_or_null(m.capsized ? std::optional<double>(m.capsize_time_s) : std::nullopt);
+    write_outcome_fields(j, m);
     j.key("sim_time_s").value(m.sim_time_s);
-    j.key("stiff_detected_eigen").value(m.stiff_eigen);
-    j.key("stiff_detected_beta").value(m.stiff_beta);
-    j.key("stiff_eigen_first_t_s")
-        .value_or_null(m.stiff_eigen ? std::optional<double>(m.stiff_eigen_first_t_s) : std::nullopt);
-    j.key("stiff_beta_first_t_s")
-        .value_or_null(m.stiff_beta ? std::optional<double>(m.stiff_beta_first_t_s) : std::nullopt);
-    j.key("stiff_eigen_steps").value(m.stiff_eigen_steps);
-    j.key("stiff_beta_steps").value(m.stiff_beta_steps);
-    j.key("max_h_lambda").value(m.max_h_lambda);
+    write_stiffness_fields(j, m);
     j.key("steps").value(m.steps);
     j.key("rejected_steps").value(m.rejected_steps);
     j.key("unconverged_steps").value(m.unconverged_steps);

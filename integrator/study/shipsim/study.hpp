@@ -10,6 +10,7 @@
 
 #include <shipsim/solver_stats_t.hpp>
 
+#include "shipsim/json_writer.hpp"
 #include "shipsim/log_reader.hpp"
 
 namespace shipsim::study {
@@ -96,6 +97,10 @@ struct Study {
 
 // study.json: {"scenario": ..., "reference": ..., "methods": [...]}.
 void write_json(const Study& s, std::ostream& out);
+// One run's outcome and stiffness fields as the study's and the sweep's JSON both write them:
+// error, capsize_time_s, then stiff_detected_eigen/_beta, their first times and steps, max_h_lambda.
+void write_outcome_fields(JsonWriter& j, const MethodResult& m);
+void write_stiffness_fields(JsonWriter& j, const MethodResult& m);
 // Tables 1 and 2, the time table, and the comparison with the paper's findings, in Markdown.
 // `figures_dir` (relative to the Markdown file) names the PNGs if write_figures() made them.
 void write_markdown(const Study& s, std::ostream& out, const std::string& figures_dir);
