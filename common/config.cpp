@@ -315,6 +315,15 @@ std::vector<KeySpec> build_schema() {
        "lagged-rhs (the paper's eq. 17 read literally, a reproduction option: coupled "
        "accelerations from the previous evaluation)",
        one_of({"mass-matrix", "lagged-rhs"})},
+      {"forces.added_mass", "immersion",
+       "added mass and strip wave damping: immersion (each section's Lewis added mass and heave "
+       "damping at its instantaneous draft below the local wave surface, Lagrange's form for the "
+       "time-varying mass matrix) or constant (strip theory at the loading draft, as before)",
+       one_of({"immersion", "constant"})},
+      {"forces.added_mass_blend_m", "0.25",
+       "forces.added_mass = immersion: depth over which a section's added mass and damping fade "
+       "to zero as it leaves the water (C1 smoothstep; at most half its loading draft) [m]",
+       number_in(0, 10, true, false)},
       {"forces.diffraction", "on",
        "low-encounter-frequency diffraction force in sway, yaw and roll (Ohkusu/Umeda)",
        one_of({"on", "off"})},

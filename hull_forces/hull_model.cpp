@@ -17,7 +17,7 @@ constexpr double kRho = wave::kWaterDensity;
 const std::array<std::string, kNumTerms>& term_names() {
   static const std::array<std::string, kNumTerms> n = {
       "hydrostatic", "froude_krylov", "gravity", "damping", "manoeuvring", "rudder", "propulsion",
-      "diffraction"};
+      "diffraction", "added_mass_rate"};
   return n;
 }
 
@@ -164,6 +164,21 @@ HullModel::HullModel(const Config& c)
     b55_ = user_.linear(4);
     roll_source_ = heave_pitch_source_ = "user (ship.damping_linear, ship.damping_quadratic)";
   }
+  // Added mass and strip damping at each section's instantaneous immersion (issue 12 item 4);
+  // a user's constant added mass, or the linear model's, stays constant.
+  immersion_on_ = c.str("forces.added_mass") == "immersion" && !linear_ && !user_.added_mass;
+  if (immersion_on_) {
+    immersion_damping_ = heave_pitch_source_ == "strip" && !user_.damping;
+    Pose eq_pose;
+    eq_pose.position = Eigen::Vector3d(0, 0, eq.z);
+    eq_pose.theta = eq.theta;
+    immersed_ = ImmersedAddedMass(g, lc.draft, cg, mass, eq_pose,
+                                  c.number("forces.added_mass_blend_m"),
+                                  immersion_damping_ ? strip_.omega_heave : 0.0,
+                                  strip_.omega_pitch);
+    immersion_on_ = !immersed_.empty();
+    immersed_state_.added_mass = props_.added_mass;
+  }
   diffraction_on_ = c.str("forces.diffraction") == "on";
   diffraction_ = Diffraction(g, lc.draft, cg.x(), cg.z());
   z_eq_ = eq.z;
@@ -306,6 +321,11 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
                                       0.0);
   nu_r.head<3>() -= R.transpose() * current_earth;
 
+  b[kAddedMassRate].setZero();
+  if (immersion_on_) {
+    immersed_.evaluate(field_, t, pose, R, nu_r, immersed_state_);
+    b[kAddedMassRate] = immersed_state_.rate_force;
+  }
   if (user_.damping) {
     b[kDamping] = -(user_.linear.array() * nu_r.array() +
                     user_.quadratic.array() * nu_r.array() * nu_r.array().abs())
@@ -323,9 +343,16 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
       b44 = ikeda_b1_[k] + f * (ikeda_b1_[k + 1] - ikeda_b1_[k]);
       b44q = ikeda_b2_[k] + f * (ikeda_b2_[k + 1] - ikeda_b2_[k]);
     }
-    b[kDamping](2) = -b33_ * nu_r(2) - b35_ * nu_r(4);
+    double b33 = b33_, b35 = b35_, b55 = b55_;
+    if (immersion_damping_) {  // the strip sums at the instantaneous drafts, capped as b35_ is
+      b33 = immersed_state_.b33;
+      b55 = immersed_state_.b55;
+      const double cap = std::sqrt(b33 * b55);
+      b35 = std::clamp(immersed_state_.b35, -cap, cap);
+    }
+    b[kDamping](2) = -b33 * nu_r(2) - b35 * nu_r(4);
     b[kDamping](3) = -b44 * nu_r(3) - b44q * nu_r(3) * std::abs(nu_r(3));
-    b[kDamping](4) = -b55_ * nu_r(4) - b35_ * nu_r(2);
+    b[kDamping](4) = -b55 * nu_r(4) - b35 * nu_r(2);
   }
   if (diffraction_on_) {
     b[kDiffraction] = diffraction_.force(t, y, nu_r(0));
@@ -352,7 +379,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
     // Forward-speed added-mass (Munk) terms in surge, heave and pitch, the part of
     // -C_A(nu) nu (Fossen; capsize_physics.md 7) with no sway or yaw in it: Clarke's derivatives
     // already hold the sway-yaw part. Together they do no work: u X + w Z + q M = 0.
-    const Matrix6& A = props_.added_mass;
+    const Matrix6& A = added_mass();  // instantaneous with forces.added_mass = immersion
     const double u = nu_r(0), w = nu_r(2), q = nu_r(4);
     b[kManoeuvring](0) -= A(2, 2) * w * q;
     b[kManoeuvring](2) += A(0, 0) * u * q;

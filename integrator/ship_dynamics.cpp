@@ -8,8 +8,9 @@
 namespace shipsim {
 
 ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
-    : props_(props), forces_(forces), tau_(6, 64) {
-  const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
+    : props_(props), forces_(forces), added_(kUpperTriangle6, 64), tau_(6, 64) {
+  rigid_body_mass_ = props_.rigid_body_mass();
+  const Matrix6 M = rigid_body_mass_ + props_.added_mass;
   mass_lu_.compute(M);
   mass_diag_ = M.diagonal();
   mass_offdiag_ = M;
@@ -24,7 +25,8 @@ double ShipDynamics::lagged_spectral_radius() const {
 void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
                        Eigen::Ref<ode::Mat> F) {
   if (tau_.cols() < n) tau_.resize(6, n);
-  forces_.forces(n, t, Y, tau_.leftCols(n));
+  if (added_.cols() < n) added_.resize(kUpperTriangle6, n);
+  const bool varies = forces_.forces_and_added_mass(n, t, Y, tau_.leftCols(n), added_.leftCols(n));
   const double m = props_.mass;
   const double T = props_.rudder_time_constant;
   const double max_angle = props_.rudder_max_angle, max_rate = props_.rudder_max_rate;
@@ -39,7 +41,17 @@ void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>&
     Vector6 rhs6 = tau_.col(i);
     rhs6.head<3>() -= m * w.cross(v);
     rhs6.tail<3>() -= w.cross(props_.inertia * w);
-    if (form_ == AddedMassForm::kLaggedRhs) {
+    if (varies) {  // M_RB + A(q) of this state: symmetric positive definite (immersed_added_mass)
+      const Matrix6 M = rigid_body_mass_ + unpack_upper_triangle(added_.col(i).data());
+      if (form_ == AddedMassForm::kLaggedRhs) {
+        Matrix6 offdiag = M;
+        offdiag.diagonal().setZero();
+        last_accel_ = (rhs6 - offdiag * last_accel_).cwiseQuotient(M.diagonal());
+        f.segment<6>(idx::nu) = last_accel_;
+      } else {
+        f.segment<6>(idx::nu) = Eigen::LLT<Matrix6>(M).solve(rhs6);
+      }
+    } else if (form_ == AddedMassForm::kLaggedRhs) {
       last_accel_ = (rhs6 - mass_offdiag_ * last_accel_).cwiseQuotient(mass_diag_);
       f.segment<6>(idx::nu) = last_accel_;
     } else {

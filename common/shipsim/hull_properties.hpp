@@ -9,6 +9,20 @@
 
 namespace shipsim {
 
+// A symmetric 6x6 matrix as its 21 upper-triangle entries, row by row (A00 A01 .. A05 A11 ..
+// A55): how FORCE_REPLY carries the instantaneous added mass.
+constexpr int kUpperTriangle6 = 21;
+inline void pack_upper_triangle(const Matrix6& a, double* out) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j) *out++ = a(i, j);
+}
+inline Matrix6 unpack_upper_triangle(const double* in) {
+  Matrix6 a;
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j) a(i, j) = a(j, i) = *in++;
+  return a;
+}
+
 struct HullProperties {
   std::string hull_name;
   double lpp = 0, beam = 0, depth = 0, draft = 0;

@@ -137,11 +137,19 @@ int main(int argc, char** argv) {
                            std::vector<std::vector<double>>(hull::kNumTerms,
                                                             std::vector<double>(6)));
         }
+        // Each state's added mass when it follows the immersion (the integrator's mass matrix).
+        const bool varies = model.added_mass_varies();
+        if (varies) {
+          rep.num_added_mass = kUpperTriangle6;
+          rep.added_mass.assign(static_cast<size_t>(r.num_states),
+                                std::vector<double>(kUpperTriangle6));
+        }
         for (int i = 0; i < r.num_states; ++i) {
           const auto si = static_cast<size_t>(i);
           for (int j = 0; j < kStateSize; ++j) y(j) = r.state[si][static_cast<size_t>(j)];
           const Vector6 f = model.force(r.t_s[si], y, want ? &breakdown : nullptr);
           for (int j = 0; j < 6; ++j) rep.force[si][static_cast<size_t>(j)] = f(j);
+          if (varies) pack_upper_triangle(model.added_mass(), rep.added_mass[si].data());
           if (want) {
             for (int k = 0; k < hull::kNumTerms; ++k)
               for (int j = 0; j < 6; ++j)

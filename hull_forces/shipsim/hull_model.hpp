@@ -11,6 +11,7 @@
 #include "shipsim/froude_krylov.hpp"
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
+#include "shipsim/immersed_added_mass.hpp"
 #include "shipsim/linear_model.hpp"
 #include "shipsim/loading.hpp"
 #include "shipsim/manoeuvring.hpp"
@@ -24,9 +25,10 @@ namespace shipsim::hull {
 
 // With forces.model = linear, kHydrostatic holds the restoring -c (x - x_eq), kGravity is zero
 // (weight and buoyancy balance at equilibrium), kFroudeKrylov is the incident-wave force on the
-// mean wetted hull and kDamping is -b nu_r.
+// mean wetted hull and kDamping is -b nu_r. kAddedMassRate: the time-varying added mass's
+// -A' nu + 1/2 nu^T dA/dq nu (forces.added_mass = immersion; shipsim/immersed_added_mass.hpp).
 enum Term { kHydrostatic = 0, kFroudeKrylov, kGravity, kDamping, kManoeuvring, kRudder,
-            kPropulsion, kDiffraction, kNumTerms };
+            kPropulsion, kDiffraction, kAddedMassRate, kNumTerms };
 const std::array<std::string, kNumTerms>& term_names();
 using Breakdown = std::array<Vector6, kNumTerms>;
 
@@ -70,6 +72,15 @@ class HullModel {
   // the rigid-body and added-mass inertia. `breakdown`, if given, receives each term.
   Vector6 force(double t, const StateVector& y, Breakdown* breakdown = nullptr);
 
+  // forces.added_mass = immersion: A(q) follows each section's immersion, and added_mass() is
+  // the A(q) of the last force() call; otherwise (constant, the linear model, a user's
+  // ship.added_mass) it is properties().added_mass.
+  bool added_mass_varies() const { return immersion_on_; }
+  const Matrix6& added_mass() const {
+    return immersion_on_ ? immersed_state_.added_mass : props_.added_mass;
+  }
+  const ImmersedAddedMass& immersed_added_mass() const { return immersed_; }
+
  private:
   std::unique_ptr<Hydrostatics> hydro_;
   PressureIntegrator pressure_;
@@ -107,6 +118,10 @@ class HullModel {
                                  double x_body, double z_body) const;
   UserCoefficients user_;         // ship.added_mass, ship.damping_* (shipsim/loading.hpp)
   bool manoeuvring_on_ = true;
+  bool immersion_on_ = false;           // forces.added_mass = immersion
+  bool immersion_damping_ = false;      // ... and the strip heave/pitch damping follows it
+  ImmersedAddedMass immersed_;
+  ImmersedRadiation immersed_state_;    // of the last force() call
 };
 
 }  // namespace shipsim::hull

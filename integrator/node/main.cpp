@@ -66,6 +66,23 @@ class LcmForceClient final : public ForceSource {
       call(m, t + first, Y.middleCols(first, m), F.middleCols(first, m));
     }
   }
+  // The reply's added mass, when hull_forces sends it (forces.added_mass = immersion).
+  bool forces_and_added_mass(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                             Eigen::Ref<ForceMatrix> F, Eigen::Ref<AddedMassColumns> A) override {
+    bool varies = true;
+    for (int first = 0; first < n; first += kMaxBatch) {
+      const int m = std::min(kMaxBatch, n - first);
+      call(m, t + first, Y.middleCols(first, m), F.middleCols(first, m));
+      if (reply_.num_added_mass != kUpperTriangle6 || reply_.added_mass.size() != static_cast<size_t>(m)) {
+        varies = false;  // a non-finite state (NaN forces, no reply), or constant added mass
+        continue;
+      }
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < kUpperTriangle6; ++j)
+          A(j, first + i) = reply_.added_mass[static_cast<size_t>(i)][static_cast<size_t>(j)];
+    }
+    return varies;
+  }
 
  private:
   static constexpr int kMaxBatch = 64;
@@ -83,7 +100,11 @@ class LcmForceClient final : public ForceSource {
         for (const auto& row : per_state)
           for (double v : row)
             if (!std::isfinite(v)) return "non-finite";
+      for (const auto& row : r.added_mass)
+        for (double v : row)
+          if (!std::isfinite(v)) return "non-finite";
     }
+    if (r.num_added_mass != 0 && r.num_added_mass != kUpperTriangle6) return "bad added-mass size";
     return nullptr;
   }
   void call(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
@@ -93,6 +114,7 @@ class LcmForceClient final : public ForceSource {
     // reports the blow-up with its time, method and step.
     if (!Y.allFinite() || !std::all_of(t, t + n, [](double v) { return std::isfinite(v); })) {
       F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      reply_.num_added_mass = 0;  // nor an added mass
       return;
     }
     ++calls_;

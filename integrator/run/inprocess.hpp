@@ -50,6 +50,21 @@ class InProcessForces final : public ForceSource {
     ++calls_;
     for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
   }
+  // With the added mass of each state, as shipsim-hull puts it in FORCE_REPLY.
+  bool forces_and_added_mass(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                             Eigen::Ref<ForceMatrix> F, Eigen::Ref<AddedMassColumns> A) override {
+    if (!Y.allFinite() || !std::all_of(t, t + n, [](double v) { return std::isfinite(v); })) {
+      F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return false;
+    }
+    ++calls_;
+    const bool varies = model_.added_mass_varies();
+    for (int i = 0; i < n; ++i) {
+      F.col(i) = model_.force(t[i], Y.col(i));
+      if (varies) pack_upper_triangle(model_.added_mass(), A.col(i).data());
+    }
+    return varies;
+  }
 
  private:
   hull::HullModel& model_;

@@ -2,6 +2,9 @@
 // G, with the added mass on the left-hand side):
 //   eta' = J(eta) nu
 //   (M_RB + A) nu' = tau(t, eta, nu, delta) - [ m omega x v ; omega x (I omega) ]
+// where A is the constant added mass of HullProperties, or the A(q) the ForceSource returns with
+// each force (forces.added_mass = immersion; tau then holds its Lagrange rate terms), factorised
+// per evaluation (6x6 Cholesky, fixed size).
 //   delta' = clamp((clamp(delta_c) - delta) / T, -rate, rate)      (steering gear, paper eq. 15)
 // with tau from a ForceSource (hull_forces, in this process or over LCM) and delta_c held over
 // each control interval.
@@ -11,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "shipsim/hull_properties.hpp"
@@ -20,6 +24,8 @@
 namespace shipsim {
 
 using ForceMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+// Per state, the added mass A(q) as its upper triangle (pack_upper_triangle, 21 numbers).
+using AddedMassColumns = Eigen::Matrix<double, kUpperTriangle6, Eigen::Dynamic>;
 
 // Raised when another node stays silent or answers with an error; names the node.
 class NodeError : public std::runtime_error {
@@ -38,6 +44,15 @@ class ForceSource {
   // F.col(i): total external force and moment (body axes, about G) at t[i], state Y.col(i).
   virtual void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
                       Eigen::Ref<ForceMatrix> F) = 0;
+  // The same, and each state's added mass A(q) into A.col(i) (upper triangle) when the source's
+  // added mass follows the state (forces.added_mass = immersion): returns true then. False: A is
+  // untouched and the constant HullProperties::added_mass holds.
+  virtual bool forces_and_added_mass(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                                     Eigen::Ref<ForceMatrix> F, Eigen::Ref<AddedMassColumns> A) {
+    (void)A;
+    forces(n, t, Y, F);
+    return false;
+  }
   // Batched calls made so far (LCM round trips, or in-process calls).
   std::int64_t calls() const { return calls_; }
 
@@ -62,7 +77,8 @@ class ShipDynamics final : public ode::Problem {
     form_ = f;
     last_accel_.setZero();
   }
-  // Spectral radius of diag(M)^-1 offdiag(M), M = M_RB + A: where the lagged form diverges (> 1).
+  // Spectral radius of diag(M)^-1 offdiag(M), M = M_RB + A (the constant A): where the lagged
+  // form diverges (> 1).
   double lagged_spectral_radius() const;
   double rudder_command() const { return delta_c_; }
 
@@ -70,6 +86,8 @@ class ShipDynamics final : public ode::Problem {
   HullProperties props_;
   ForceSource& forces_;
   Eigen::PartialPivLU<Matrix6> mass_lu_;
+  Matrix6 rigid_body_mass_ = Matrix6::Zero();
+  AddedMassColumns added_;
   Matrix6 mass_offdiag_ = Matrix6::Zero();
   Vector6 mass_diag_ = Vector6::Ones(), last_accel_ = Vector6::Zero();
   AddedMassForm form_ = AddedMassForm::kMassMatrix;

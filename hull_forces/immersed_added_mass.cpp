@@ -1,0 +1,233 @@
+#include "shipsim/immersed_added_mass.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "shipsim/radiation_2d.hpp"
+#include "shipsim/strip_theory.hpp"
+
+namespace shipsim::hull {
+namespace {
+constexpr double kRho = wave::kWaterDensity;
+// Nodes between the keel and the loading draft: a power of two, so the loading draft is a node
+// exactly (d0 / (d0 / 8) == 8) and A at equilibrium is the constant A to round-off.
+constexpr int kNodesToDraft = 8;
+// Below this cos(phi) cos(theta) the body vertical is nearly horizontal: the local draft is held.
+constexpr double kMinVerticalCosine = 0.05;
+// Time step of the forward difference of the wave elevation (d_j' from the passing wave) [s]:
+// truncation h zeta_tt / 2 ~ 1e-4 m/s, round-off 1e-16 / 1e-4 relative.
+constexpr double kElevationRateStep = 1e-4;
+
+double station_weight(const std::vector<Section>& secs, std::size_t j) {
+  double w = 0;
+  if (j > 0) w += 0.5 * (secs[j].x - secs[j - 1].x);
+  if (j + 1 < secs.size()) w += 0.5 * (secs[j + 1].x - secs[j].x);
+  return w;
+}
+
+// Heave wave damping of the section floating level at `level` (Frank close-fit, as
+// strip_wave_damping), 0 if it has no beam or draft there.
+double section_b33(const Section& s, double level, double lpp, double omega) {
+  const std::vector<Offset> half = immersed_half_contour(s, level);
+  double ymax = 0, depth = 0;
+  for (const auto& o : half) {
+    ymax = std::max(ymax, o.y);
+    depth = std::max(depth, -o.z);
+  }
+  if (half.size() < 2 || ymax < 1e-6 * lpp || depth < 1e-6 * lpp) return 0;
+  return section_radiation(half, omega, FreeSurface::kWaves, false, 16, true, kRho,
+                           wave::kGravity)
+      .b33;
+}
+
+// C1 fade over [0, blend]: 3 x^2 - 2 x^3 and its derivative per m.
+void fade(double d, double blend, double& f, double& df) {
+  if (d >= blend) {
+    f = 1;
+    df = 0;
+    return;
+  }
+  const double x = d / blend;
+  f = x * x * (3 - 2 * x);
+  df = 6 * x * (1 - x) / blend;
+}
+}  // namespace
+
+ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
+                                     const Eigen::Vector3d& cg, double mass,
+                                     const Pose& equilibrium, double blend_depth,
+                                     double omega_heave, double omega_pitch) {
+  const auto& secs = g.sections;
+  has_damping_ = omega_heave > 0;
+  double d_ref = 0;
+  for (const auto& s : secs) d_ref = std::max(d_ref, draft - s.points.front().z);
+  if (d_ref <= 0) return;
+  static const wave::WaveField calm;
+  const Eigen::Matrix3d R_eq = body_to_earth(equilibrium.phi, equilibrium.theta, equilibrium.psi);
+  double area_eq = 0;
+  for (std::size_t j = 0; j < secs.size(); ++j) {
+    const Section& sec = secs[j];
+    const double keel = sec.points.front().z;
+    Table t;
+    t.x = sec.x - cg.x();
+    t.weight = station_weight(secs, j);
+    t.keel_below_g = cg.z() - keel;
+    t.z_g_above_keel = cg.z() - keel;
+    t.top = sec.points.back().z - keel;
+    if (t.top <= 0 || t.weight <= 0) continue;
+    t.d0 = std::max(draft - keel, 0.0);
+    t.step = t.d0 > 0 ? t.d0 / kNodesToDraft : d_ref / kNodesToDraft;
+    // Half the loading draft at most: the section is at full strength at equilibrium.
+    t.blend = t.d0 > 0 ? std::min(blend_depth, 0.5 * t.d0) : blend_depth;
+    const int n = static_cast<int>(std::ceil(t.top / t.step)) + 2;
+    for (int k = 0; k < n; ++k) {
+      // The loading draft itself at its node (the constant strip_added_mass's numbers); the
+      // keel node takes the limit d -> 0+ (Lewis has no section at zero draft).
+      const double level = (k == kNodesToDraft && t.d0 > 0) ? draft
+                           : k == 0                         ? keel + 1e-3 * t.step
+                                                            : keel + k * t.step;
+      const SectionAtDraft sd = section_at_draft(sec, level);
+      const LewisSection ls = lewis_section(sd.beam, sd.draft, sd.area, kRho);
+      t.a22.push_back(ls.a22_zero);
+      t.a33.push_back(ls.a33_inf);
+      t.area.push_back(sd.area);
+      if (has_damping_) {
+        const double bh = k == 0 ? 0.0 : section_b33(sec, level, g.lpp, omega_heave);
+        t.b33h.push_back(bh);
+        t.b33p.push_back(k == 0 || omega_pitch == omega_heave
+                             ? bh
+                             : section_b33(sec, level, g.lpp, omega_pitch));
+      }
+    }
+    // Wet at equilibrium: d = d0 + (depth - depth at equilibrium); dry: d = depth.
+    sections_.push_back(t);
+    Table& added = sections_.back();
+    if (t.d0 > 0) added.depth_eq = depth_along_vertical(added, calm, 0.0, equilibrium, R_eq);
+    area_eq += t.weight * section_at_draft(sec, draft).area;
+  }
+  surge_per_area_ = area_eq > 0 ? 0.05 * mass / area_eq : 0;
+}
+
+ImmersedAddedMass::Sample ImmersedAddedMass::interpolate(const std::vector<double>& f,
+                                                         double step, double d) {
+  // Cubic Hermite with central-difference slopes (Catmull-Rom): C1, and exact at the nodes.
+  const int n = static_cast<int>(f.size());
+  const double s = d / step;
+  const int i = std::min(static_cast<int>(s), n - 2);
+  const double t = s - i;
+  const auto at = [&](int k) { return f[static_cast<std::size_t>(k)]; };
+  const double m0 = i > 0 ? 0.5 * (at(i + 1) - at(i - 1)) : at(1) - at(0);
+  const double m1 = i + 2 < n ? 0.5 * (at(i + 2) - at(i)) : at(i + 1) - at(i);
+  const double t2 = t * t, t3 = t2 * t;
+  Sample out;
+  out.value = (2 * t3 - 3 * t2 + 1) * at(i) + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * at(i + 1) +
+              (t3 - t2) * m1;
+  out.slope = ((6 * t2 - 6 * t) * at(i) + (3 * t2 - 4 * t + 1) * m0 + (6 * t - 6 * t2) * at(i + 1) +
+               (3 * t2 - 2 * t) * m1) /
+              step;
+  return out;
+}
+
+double ImmersedAddedMass::depth_along_vertical(const Table& s, const wave::WaveField& field,
+                                               double t, const Pose& pose,
+                                               const Eigen::Matrix3d& R) const {
+  const Eigen::Vector3d p = pose.position + R * Eigen::Vector3d(s.x, 0.0, s.keel_below_g);
+  const double zeta = wave::Kinematics(field).elevation(p.x(), p.y(), t);
+  return (p.z() + zeta) / std::max(R(2, 2), kMinVerticalCosine);
+}
+
+double ImmersedAddedMass::section_draft(std::size_t j, const wave::WaveField& field, double t,
+                                        const Pose& pose) const {
+  const Table& s = sections_[j];
+  const Eigen::Matrix3d R = body_to_earth(pose.phi, pose.theta, pose.psi);
+  const double d = s.d0 + (depth_along_vertical(s, field, t, pose, R) - s.depth_eq);
+  return std::clamp(d, 0.0, s.top);
+}
+
+void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const Pose& pose,
+                                 const Eigen::Matrix3d& R, const Vector6& nu,
+                                 ImmersedRadiation& out) const {
+  out.added_mass.setZero();
+  out.rate_force.setZero();
+  out.b33 = out.b35 = out.b55 = 0;
+  out.wet_sections = 0;
+  Matrix6& A = out.added_mass;
+  const wave::Kinematics kin(field);
+  const Eigen::Vector3d k = R.row(2).transpose();  // earth down in body axes
+  const double c_raw = R(2, 2);
+  const bool c_held = c_raw < kMinVerticalCosine;
+  const double c = c_held ? kMinVerticalCosine : c_raw;
+  const Eigen::Vector3d v = nu.head<3>(), w = nu.tail<3>();
+  double volume = 0;
+  for (const Table& s : sections_) {
+    const Eigen::Vector3d r(s.x, 0.0, s.keel_below_g);
+    const Eigen::Vector3d p = pose.position + R * r;
+    const double zeta = kin.elevation(p.x(), p.y(), t);
+    const double depth_z = p.z() + zeta;  // keel point below the local surface, earth vertical
+    const double d_raw = s.d0 + (depth_z / c - s.depth_eq);
+    if (d_raw <= 0) continue;
+    ++out.wet_sections;
+    const bool held = d_raw >= s.top;
+    const double d = held ? s.top : d_raw;
+    double f, df;
+    fade(d, s.blend, f, df);
+    const Sample a22s = interpolate(s.a22, s.step, d), a33s = interpolate(s.a33, s.step, d);
+    const Sample areas = interpolate(s.area, s.step, d);
+    const double wt = s.weight;
+    const double a22 = wt * a22s.value * f, a33 = wt * a33s.value * f;
+    const double area = wt * areas.value * f;
+    const double x = s.x, za = s.z_g_above_keel - 0.5 * d;
+    A(1, 1) += a22;
+    A(1, 3) -= a22 * za;
+    A(1, 5) += a22 * x;
+    A(3, 3) += a22 * za * za;
+    A(3, 5) -= a22 * za * x;
+    A(5, 5) += a22 * x * x;
+    A(2, 2) += a33;
+    A(2, 4) -= a33 * x;
+    A(4, 4) += a33 * x * x;
+    volume += area;
+    if (has_damping_) {
+      const double bh = wt * interpolate(s.b33h, s.step, d).value * f;
+      const double bp = wt * interpolate(s.b33p, s.step, d).value * f;
+      out.b33 += bh;
+      out.b35 -= x * bh;
+      out.b55 += x * x * bp;
+    }
+    if (held) continue;  // dA/dd = 0 at the deck edge
+    // Rates. d_j' = G . nu + zeta_t / c, G = d(d_j')/d nu: the keel point's velocity along the
+    // earth vertical and the change of the body vertical's cosine (c' = k . (w x e_z)). The
+    // wave slope's part of the keel point's horizontal motion is left out of G (it is there in
+    // the waves' own work, not in calm water, where the balance is exact).
+    Vector6 G;
+    G.head<3>() = k / c;
+    G.tail<3>() = r.cross(k) / c;
+    if (!c_held) G.tail<3>() -= (depth_z / (c * c)) * Eigen::Vector3d::UnitZ().cross(k);
+    const double zeta_t = (kin.elevation(p.x(), p.y(), t + kElevationRateStep) - zeta) /
+                          kElevationRateStep;
+    const double d_dot = G.dot(nu) + zeta_t / c;
+    const double da22 = wt * (a22s.slope * f + a22s.value * df);
+    const double da33 = wt * (a33s.slope * f + a33s.value * df);
+    const double darea = surge_per_area_ * wt * (areas.slope * f + areas.value * df);
+    // v = (0,1,0,-z_a,0,x), dv/dd = (0,0,0,1/2,0,0); u = (0,0,1,0,-x,0).
+    const double va = v(1) - za * w(0) + x * w(2), dva = 0.5 * w(0);
+    const double ua = v(2) - x * w(1);
+    Vector6 dA_nu = Vector6::Zero();  // dP_j/dd nu
+    dA_nu(0) = darea * v(0);
+    dA_nu(1) = da22 * va + a22 * dva;
+    dA_nu(3) = -da22 * va * za + a22 * (va * 0.5 + dva * -za);
+    dA_nu(5) = da22 * va * x + a22 * dva * x;
+    dA_nu(2) = da33 * ua;
+    dA_nu(4) = -da33 * ua * x;
+    const double quad =
+        darea * v(0) * v(0) + da22 * va * va + 2 * a22 * va * dva + da33 * ua * ua;
+    out.rate_force += -d_dot * dA_nu + 0.5 * quad * G;
+  }
+  A(0, 0) = surge_per_area_ * volume;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < i; ++j) A(i, j) = A(j, i);
+}
+
+}  // namespace shipsim::hull

@@ -1,0 +1,322 @@
+// Added mass and strip damping that follow each section's immersion (issue 12 item 4;
+// hull_forces/immersed_added_mass.cpp): a hull dropped clear of the water falls at g, A(q) at
+// equilibrium is the constant strip-theory A, M_RB + A(q) stays symmetric positive definite, the
+// energy balance holds with the Lagrange rate terms, and an evaluation does not touch the heap.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+
+#include "allocation_counter.hpp"
+#include "inprocess.hpp"
+#include "shipsim/autopilot.hpp"
+#include "shipsim/config.hpp"
+#include "shipsim/hull_model.hpp"
+#include "shipsim/integrator.hpp"
+#include "shipsim/ship_dynamics.hpp"
+#include "shipsim/simulation.hpp"
+
+using namespace shipsim;
+using namespace shipsim::hull;
+
+namespace {
+const std::string kDefault = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
+constexpr double kG = wave::kGravity;
+
+struct StateLog final : Recorder {
+  std::vector<StateSample> states;
+  void run_info(const RunSettings&, const Config&) override {}
+  void state(const StateSample& s) override { states.push_back(s); }
+  void stats(const IntervalStats&) override {}
+  void event(const RunEvent&) override {}
+};
+
+Pose pose_of(const StateVector& y) {
+  Pose p;
+  p.position = y.segment<3>(idx::x);
+  p.phi = y(idx::phi);
+  p.theta = y(idx::theta);
+  p.psi = y(idx::psi);
+  return p;
+}
+
+StateVector at_rest(const HullModel& m) {
+  StateVector y = StateVector::Zero();
+  y(idx::z) = m.properties().equilibrium_z;
+  y(idx::theta) = m.properties().equilibrium_theta;
+  return y;
+}
+
+// Deepest section keel below the calm surface at the equilibrium pose [m].
+double deepest_draft(const HullModel& m) {
+  const wave::WaveField calm;
+  double d = 0;
+  const auto& am = m.immersed_added_mass();
+  for (std::size_t j = 0; j < am.num_sections(); ++j)
+    d = std::max(d, am.section_draft(j, calm, 0.0, pose_of(at_rest(m))));
+  return d;
+}
+
+// The dropped hull's vertical acceleration (second differences of z, exact for a parabola) over
+// the samples whose neighbours are all clear of the water, through run_simulation.
+struct Drop {
+  double min_accel = 1e9, max_accel = -1e9;
+  int samples = 0;
+};
+Drop drop(const std::string& added_mass) {
+  const Config probe = Config::load(kDefault, {"wave.type=none"});
+  const HullModel sizing(probe);
+  const double clearance = 1.0;  // keel 1 m above the water
+  const double heave = -(deepest_draft(sizing) + clearance);
+  const Config c = Config::load(
+      kDefault, {"wave.type=none", "initial.speed_mps=0", "forces.added_mass=" + added_mass,
+                 "initial.heave_m=" + std::to_string(heave), "integrator.t_end=0.8",
+                 "integrator.h=0.01", "integrator.output_dt=0.02"});
+  HullModel model(c);
+  model.set_wave_field(wave::from_config(c));
+  InProcessForces forces(model);
+  auto law = autopilot::make_law(c);
+  InProcessRudder rudder(*law, nullptr);
+  StateLog log;
+  const RunResult r =
+      run_simulation(RunSettings::from_config(c), c, model.properties(), forces, rudder, log);
+  EXPECT_EQ(r.exit_code, 0) << r.error;
+  // Clear of the water: no buoyancy at a sample and its neighbours (the mesh's lowest point is
+  // the keel; checked on the hydrostatic term itself).
+  const auto dry = [&](const StateSample& s) {
+    Breakdown b;
+    model.force(s.t, s.y, &b);
+    return b[kHydrostatic].norm() == 0.0;
+  };
+  Drop d;
+  const auto& st = log.states;
+  for (std::size_t k = 1; k + 1 < st.size(); ++k) {
+    if (!dry(st[k - 1]) || !dry(st[k]) || !dry(st[k + 1])) break;
+    const double h = st[k + 1].t - st[k].t;
+    const double a = (st[k + 1].y(idx::z) - 2 * st[k].y(idx::z) + st[k - 1].y(idx::z)) / (h * h);
+    d.min_accel = std::min(d.min_accel, a);
+    d.max_accel = std::max(d.max_accel, a);
+    ++d.samples;
+  }
+  return d;
+}
+}  // namespace
+
+// Free fall: until the keel touches the surface nothing but gravity acts (no added mass, no
+// damping), so the hull accelerates at g. The constant added mass (the old behaviour, kept as
+// forces.added_mass = constant) falls at g m / (m + A33), less with the strip heave damping.
+TEST(ImmersedAddedMass, DroppedHullFallsAtGUntilTheKeelTouches) {
+  const Drop imm = drop("immersion");
+  std::printf("immersion: %d samples clear of the water, acceleration %.6f .. %.6f m/s^2\n",
+              imm.samples, imm.min_accel, imm.max_accel);
+  ASSERT_GE(imm.samples, 10);  // 1 m of fall: 0.45 s, 22 samples at 0.02 s
+  EXPECT_NEAR(imm.min_accel, kG, 0.01 * kG);
+  EXPECT_NEAR(imm.max_accel, kG, 0.01 * kG);
+  const Drop old = drop("constant");
+  std::printf("constant: acceleration %.3f .. %.3f m/s^2\n", old.min_accel, old.max_accel);
+  EXPECT_LT(old.max_accel, 0.6 * kG);
+}
+
+// At the calm-water equilibrium every section is at its loading draft: A(q) is strip_added_mass's
+// constant A and the heave/pitch damping is strip_wave_damping's, to round-off.
+TEST(ImmersedAddedMass, EquilibriumGivesTheConstantStripTheoryValues) {
+  const Config ci = Config::load(kDefault, {"wave.type=none"});
+  const Config cc = Config::load(kDefault, {"wave.type=none", "forces.added_mass=constant"});
+  HullModel imm(ci), con(cc);
+  ASSERT_TRUE(imm.added_mass_varies());
+  ASSERT_FALSE(con.added_mass_varies());
+  StateVector y = at_rest(imm);
+  y(idx::u) = 3.0;
+  y(idx::w) = 0.2;
+  y(idx::q) = 0.01;
+  Breakdown bi, bc;
+  imm.force(0.0, y, &bi);
+  con.force(0.0, y, &bc);
+  const Matrix6& A0 = con.properties().added_mass;
+  const double scale = A0.cwiseAbs().maxCoeff();
+  EXPECT_LT((imm.added_mass() - A0).cwiseAbs().maxCoeff(), 1e-12 * scale)
+      << imm.added_mass() << "\n\n" << A0;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(imm.added_mass()(i, j), A0(i, j), 1e-12 * scale) << i << "," << j;
+    }
+  }
+  // Damping (b33, b35, b55) and the Munk terms (from A) agree too.
+  for (Term k : {kDamping, kManoeuvring}) {
+    EXPECT_LT((bi[k] - bc[k]).norm(), 1e-11 * bc[k].norm()) << term_names()[k];
+  }
+  EXPECT_GT(bc[kDamping].norm(), 0.0);
+}
+
+// Random poses from well clear of the water to deeply submerged, heeled and trimmed, in a steep
+// wave: A(q) symmetric and positive semi-definite, so M_RB + A(q) is positive definite.
+TEST(ImmersedAddedMass, MassMatrixStaysSymmetricPositiveDefinite) {
+  const Config c = Config::load(kDefault, {"wave.type=none"});
+  HullModel m(c);
+  const double depth = m.properties().depth, draft = m.properties().draft;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const Matrix6 Mrb = m.properties().rigid_body_mass();
+  int emerged = 0, submerged = 0;
+  for (const bool waves : {false, true}) {
+    m.set_wave_field(waves ? wave::regular_wave(4.0, 7.0, 0.7, 0.0, 0.0, 0.0, 0.0, 0.0)
+                           : wave::WaveField{});
+    for (int trial = 0; trial < 400; ++trial) {
+      StateVector y = at_rest(m);
+      // Heave from 3 m clear of the water to 3 m below the deck.
+      y(idx::z) += 0.5 * (U(rng) + 1) * (depth + 6) - (draft + 3);
+      y(idx::phi) = 1.2 * U(rng);
+      y(idx::theta) += 0.3 * U(rng);
+      y(idx::psi) = 3 * U(rng);
+      for (int i = 0; i < 6; ++i) y(idx::nu + i) = U(rng);
+      const double t = 10 * (U(rng) + 1);
+      m.force(t, y);
+      const Matrix6& A = m.added_mass();
+      ASSERT_TRUE(A.allFinite());
+      ASSERT_EQ((A - A.transpose()).cwiseAbs().maxCoeff(), 0.0);
+      const double scale = std::max(A.cwiseAbs().maxCoeff(), 1.0);
+      const Eigen::SelfAdjointEigenSolver<Matrix6> eig(A);
+      EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * scale);
+      const Matrix6 M = Mrb + A;
+      EXPECT_EQ(Eigen::LLT<Matrix6>(M).info(), Eigen::Success);
+      emerged += A.cwiseAbs().maxCoeff() == 0.0;
+      submerged += A(2, 2) > 1.05 * m.properties().added_mass(2, 2);
+    }
+  }
+  std::printf("random poses: %d with no added mass, %d with more heave added mass than at "
+              "equilibrium\n", emerged, submerged);
+  EXPECT_GT(emerged, 20);
+  EXPECT_GT(submerged, 20);
+}
+
+// Energy balance with damping off (the roll, heave and pitch damping at zero; what the
+// manoeuvring terms and the resistance do at zero speed is in the work integral), calm water: a hull dropped from 1 m with heel and trim enters
+// the water, sheds and regains added mass as it bobs. With T = 1/2 nu^T (M_RB + A(q)) nu,
+// T(t) - T(0) = int nu . F dt over every force but the Lagrange rate term, whose own power is
+// -1/2 nu^T A' nu (immersed_added_mass.hpp). The work integral rides along as a 14th state of the
+// same RK4 steps, so the residual measures the model, not a quadrature.
+TEST(ImmersedAddedMass, EnergyBalanceHoldsWithDampingOff) {
+  const Config probe = Config::load(kDefault, {"wave.type=none"});
+  const HullModel sizing(probe);
+  const double heave = -(deepest_draft(sizing) + 1.0);
+  const Config c = Config::load(
+      kDefault, {"wave.type=none", "initial.speed_mps=0", "initial.roll_deg=8",
+                 "initial.pitch_deg=1.5", "initial.heave_m=" + std::to_string(heave),
+                 "ship.roll_damping_ratio=0", "ship.roll_damping_quadratic=0",
+                 "ship.heave_pitch_damping=ratios", "ship.heave_damping_ratio=0",
+                 "ship.pitch_damping_ratio=0"});
+  HullModel model(c);
+  model.set_wave_field(wave::WaveField{});
+  ASSERT_TRUE(model.added_mass_varies());
+  InProcessForces forces(model);
+  ShipDynamics dyn(model.properties(), forces);
+  struct WithWork final : ode::Problem {
+    ShipDynamics& dyn;
+    HullModel& model;
+    Eigen::Matrix<double, kStateSize, 1> f13;
+    WithWork(ShipDynamics& d, HullModel& m) : dyn(d), model(m) {}
+    int size() const override { return kStateSize + 2; }
+    void rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+             Eigen::Ref<ode::Mat> F) override {
+      for (int i = 0; i < n; ++i) {
+        const StateVector y = Y.col(i).head<kStateSize>();
+        dyn.rhs(1, t + i, y, f13);
+        F.col(i).head<kStateSize>() = f13;
+        Breakdown b;
+        const Vector6 total = model.force(t[i], y, &b);
+        const Vector6 nu = y.segment<6>(idx::nu);
+        F(kStateSize, i) = nu.dot(total - b[kAddedMassRate]);  // work of everything else
+        F(kStateSize + 1, i) = nu.dot(b[kAddedMassRate]);      // the rate term's own work
+      }
+    }
+  } problem(dyn, model);
+  const auto kinetic = [&](const ode::Vec& y) {
+    const StateVector s = y.head<kStateSize>();
+    model.force(0.0, s);  // A(q) at this pose (calm water: no time dependence)
+    const Vector6 nu = s.segment<6>(idx::nu);
+    return 0.5 * nu.dot((model.properties().rigid_body_mass() + model.added_mass()) * nu);
+  };
+  ode::Vec y0 = ode::Vec::Zero(kStateSize + 2);
+  y0.head<kStateSize>() = initial_state(c, model.properties());
+  auto integ = ode::make_integrator("rk4");
+  integ->set_fixed_step(0.002);
+  integ->initialize(problem, 0.0, y0);
+  const double T0 = kinetic(y0);
+  double peak = 0, worst = 0, rate_work = 0, max_a33 = 0, min_a33 = 1e300;
+  for (int k = 1; k <= 600; ++k) {  // 12 s: the fall, the entry and two heave cycles
+    integ->advance_to(0.02 * k);
+    const ode::Vec& y = integ->state();
+    const double T = kinetic(y);
+    peak = std::max(peak, T);
+    worst = std::max(worst, std::abs(T - T0 - y(kStateSize)));
+    rate_work = std::max(rate_work, std::abs(y(kStateSize + 1)));
+    max_a33 = std::max(max_a33, model.added_mass()(2, 2));
+    min_a33 = std::min(min_a33, model.added_mass()(2, 2));
+  }
+  std::printf("energy residual %.3g of the peak kinetic energy %.4g J; the rate term did up to "
+              "%.3g of it; A33 %.4g .. %.4g kg\n", worst / peak, peak, rate_work / peak,
+              min_a33, max_a33);
+  EXPECT_EQ(min_a33, 0.0);  // it started dry
+  EXPECT_GT(max_a33, 0.9 * model.properties().added_mass(2, 2));
+  EXPECT_LT(worst, 1e-4 * peak);
+  // The rate term matters: leaving it out (the quasi-static form) would break the balance by
+  // far more than the bound.
+  EXPECT_GT(rate_work, 1e-2 * peak);
+}
+
+// The lagged-rhs reproduction form runs with the instantaneous A: the default scenario to 20 s
+// stays close to the mass-matrix answer (the A-2's coupling is weak: spectral radius well below 1).
+TEST(ImmersedAddedMass, LaggedFormUsesTheInstantaneousMass) {
+  std::vector<StateSample> runs[2];
+  for (int f = 0; f < 2; ++f) {
+    const Config c = Config::load(
+        kDefault, {"integrator.t_end=20", f ? "forces.added_mass_form=lagged-rhs"
+                                            : "forces.added_mass_form=mass-matrix"});
+    HullModel model(c);
+    model.set_wave_field(wave::from_config(c));
+    InProcessForces forces(model);
+    auto law = autopilot::make_law(c);
+    InProcessRudder rudder(*law, nullptr);
+    StateLog log;
+    const RunResult r =
+        run_simulation(RunSettings::from_config(c), c, model.properties(), forces, rudder, log);
+    ASSERT_EQ(r.exit_code, 0) << r.error;
+    runs[f] = log.states;
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  double roll_peak = 0, diff = 0;
+  for (std::size_t k = 0; k < runs[0].size(); ++k) {
+    roll_peak = std::max(roll_peak, std::abs(runs[0][k].y(idx::phi)));
+    diff = std::max(diff, std::abs(runs[0][k].y(idx::phi) - runs[1][k].y(idx::phi)));
+  }
+  std::printf("lagged vs mass-matrix: roll peak %.4f rad, largest difference %.3g rad\n",
+              roll_peak, diff);
+  EXPECT_GT(roll_peak, 0.01);
+  EXPECT_LT(diff, 0.05 * roll_peak);
+}
+
+// An evaluation (forces, A(q), the 6x6 Cholesky) allocates nothing once warmed up.
+TEST(ImmersedAddedMass, EvaluationDoesNotAllocate) {
+  if (!shipsim::testing::counts_malloc()) GTEST_SKIP() << "malloc is the sanitizer's in this build";
+  const Config c = Config::load(kDefault, {});
+  HullModel model(c);
+  model.set_wave_field(wave::from_config(c));
+  InProcessForces forces(model);
+  ShipDynamics dyn(model.properties(), forces);
+  ode::Mat Y(kStateSize, 4), F(kStateSize, 4);
+  for (int i = 0; i < 4; ++i) {
+    Y.col(i) = at_rest(model);
+    Y(idx::z, i) += 0.3 * i;
+    Y(idx::phi, i) = 0.2;
+    Y(idx::w, i) = 0.5;
+  }
+  const double t[4] = {1, 2, 3, 4};
+  dyn.rhs(4, t, Y, F);  // warm up
+  const long before = shipsim::testing::allocation_count();
+  for (int k = 0; k < 20; ++k) dyn.rhs(4, t, Y, F);
+  EXPECT_EQ(shipsim::testing::allocation_count() - before, 0);
+}
