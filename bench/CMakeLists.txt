@@ -4,7 +4,7 @@ target_link_libraries(shipsim-lcm-rtt PRIVATE shipsim_lcm shipsim_warnings)
 
 # Force evaluation cost against sections and wave components (bench/force_bench.sh).
 add_executable(shipsim-force-bench force_bench.cpp)
-target_link_libraries(shipsim-force-bench PRIVATE shipsim_hull shipsim_warnings)
+target_link_libraries(shipsim-force-bench PRIVATE shipsim_hull shipsim_integrator shipsim_warnings)
 target_compile_definitions(shipsim-force-bench PRIVATE SHIPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Work-precision of the adaptive methods and explicit steppers against SUNDIALS, timed in process

@@ -4,7 +4,10 @@
 // one state repeated and on a batch of 14 different states (the size of a finite-difference
 // Jacobian request). Times are the thread's CPU time; every figure is the median over --repeats repetitions,
 // and repetitions run the cases in turn, so a busy machine slows every case alike and the ratios
-// stay meaningful.
+// stay meaningful. The added mass at the instantaneous immersion (forces.added_mass = immersion,
+// the default) is timed against the constant matrix (forces.added_mass = constant) on the same
+// batch, for the force alone and for the whole right-hand side (ShipDynamics::rhs: forces, the
+// 6x6 factorisation of M_RB + A(q) and the solve).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -16,12 +19,34 @@
 #include "shipsim/cli.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/ship_dynamics.hpp"
 
 namespace {
 
 using namespace shipsim;
 using hull::HullModel;
 constexpr int kBatch = 14;
+
+// The model called directly, with each state's added mass when it varies (as InProcessForces).
+class DirectForces final : public ForceSource {
+ public:
+  explicit DirectForces(HullModel& m) : model_(m) {}
+  void forces(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+              Eigen::Ref<ForceMatrix> F) override {
+    for (int i = 0; i < n; ++i) F.col(i) = model_.force(t[i], Y.col(i));
+  }
+  bool forces_and_added_mass(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
+                             Eigen::Ref<ForceMatrix> F, Eigen::Ref<AddedMassColumns> A) override {
+    for (int i = 0; i < n; ++i) {
+      F.col(i) = model_.force(t[i], Y.col(i));
+      if (model_.added_mass_varies()) pack_upper_triangle(model_.added_mass(), A.col(i).data());
+    }
+    return model_.added_mass_varies();
+  }
+
+ private:
+  HullModel& model_;
+};
 
 std::vector<int> parse_list(const std::string& text, const std::string& option, int lo, int hi) {
   std::vector<int> out;
@@ -104,13 +129,17 @@ hull::Pose pose_of(const StateVector& y) {
 
 struct Case {
   int stations = 0, components = 0, vertices = 0, triangles = 0;
-  std::unique_ptr<HullModel> model;
+  std::unique_ptr<HullModel> model, constant;  // forces.added_mass = immersion, constant
+  std::unique_ptr<DirectForces> forces_imm, forces_const;
+  std::unique_ptr<ShipDynamics> rhs_imm, rhs_const;
+  ode::Mat Y, F;  // the batch as one matrix, for the right-hand side
   std::unique_ptr<hull::PressureIntegrator> pressure;
   wave::WaveField field;
   std::vector<StateVector> y;
   std::vector<hull::Pose> pose;
   // Timings per repetition [us per state].
-  enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kNum };
+  enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kConstBatch, kRhsBatch,
+         kRhsConstBatch, kNum };
   std::vector<double> us[kNum];
   long count[kNum] = {};  // evaluations per repetition (calibrated)
 };
@@ -120,13 +149,22 @@ volatile double g_sink = 0;  // keeps the results alive
 // One evaluation (one state, or the whole batch) of quantity q.
 void evaluate(Case& c, int q, int& next) {
   double sum = 0;
-  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  const bool batch = q != Case::kForce && q != Case::kFast && q != Case::kRef;
   const int n = batch ? kBatch : 1;
+  if (q == Case::kRhsBatch || q == Case::kRhsConstBatch) {
+    double t[kBatch];
+    for (int k = 0; k < kBatch; ++k) t[k] = 10.0 + 0.05 * next++;
+    (q == Case::kRhsBatch ? c.rhs_imm : c.rhs_const)->rhs(kBatch, t, c.Y, c.F);
+    g_sink = g_sink + c.F(idx::p, 0);
+    return;
+  }
   for (int k = 0; k < n; ++k) {
     const auto i = static_cast<size_t>(batch ? k : 0);
     const double t = 10.0 + 0.05 * next++;
     if (q == Case::kForce || q == Case::kForceBatch) {
       sum += c.model->force(t, c.y[i])(3);
+    } else if (q == Case::kConstBatch) {
+      sum += c.constant->force(t, c.y[i])(3);
     } else {
       hull::PressureForce pf;
       if (q == Case::kFast || q == Case::kFastBatch) {
@@ -153,7 +191,7 @@ double time_once(Case& c, int q, long count) {
   const double t0 = cpu_us();
   for (long i = 0; i < count; ++i) evaluate(c, q, next);
   const double us = cpu_us() - t0;
-  const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+  const bool batch = q != Case::kForce && q != Case::kFast && q != Case::kRef;
   return us / static_cast<double>(count * (batch ? kBatch : 1));
 }
 
@@ -205,17 +243,30 @@ int main(int argc, char** argv) {
         const Config cfg = Config::load(
             "", {"ship.hull=" + hull, "ship.stations=" + std::to_string(ns), "wave.type=none"});
         c.model = std::make_unique<HullModel>(cfg);
+        c.constant = std::make_unique<HullModel>(Config::load(
+            "", {"ship.hull=" + hull, "ship.stations=" + std::to_string(ns), "wave.type=none",
+                 "forces.added_mass=constant"}));
         c.field = sea(nc);
         c.model->set_wave_field(c.field);
+        c.constant->set_wave_field(c.field);
+        c.forces_imm = std::make_unique<DirectForces>(*c.model);
+        c.forces_const = std::make_unique<DirectForces>(*c.constant);
+        c.rhs_imm = std::make_unique<ShipDynamics>(c.model->properties(), *c.forces_imm);
+        c.rhs_const = std::make_unique<ShipDynamics>(c.constant->properties(), *c.forces_const);
         c.pressure = std::make_unique<hull::PressureIntegrator>(c.model->hydrostatics().mesh());
         c.vertices = static_cast<int>(c.pressure->mesh().vertices.size());
         c.triangles = static_cast<int>(c.pressure->mesh().triangles.size());
         c.y = states(*c.model);
+        c.Y.resize(kStateSize, kBatch);
+        c.F.resize(kStateSize, kBatch);
+        for (int k = 0; k < kBatch; ++k) c.Y.col(k) = c.y[static_cast<size_t>(k)];
         for (const auto& y : c.y) c.pose.push_back(pose_of(y));
         cases.push_back(std::move(c));
       }
     }
-    std::vector<int> quantities = {Case::kForce, Case::kForceBatch, Case::kFast, Case::kFastBatch};
+    std::vector<int> quantities = {Case::kForce,      Case::kForceBatch, Case::kFast,
+                                   Case::kFastBatch,  Case::kConstBatch, Case::kRhsBatch,
+                                   Case::kRhsConstBatch};
     if (reference) {
       quantities.push_back(Case::kRef);
       quantities.push_back(Case::kRefBatch);
@@ -223,7 +274,7 @@ int main(int argc, char** argv) {
     // Calibrate the evaluations per repetition from a first timing (also the warm-up).
     for (auto& c : cases) {
       for (int q : quantities) {
-        const bool batch = q == Case::kForceBatch || q == Case::kFastBatch || q == Case::kRefBatch;
+        const bool batch = q != Case::kForce && q != Case::kFast && q != Case::kRef;
         const double us = time_once(c, q, 1) * (batch ? kBatch : 1);
         const double again = time_once(c, q, 1) * (batch ? kBatch : 1);
         c.count[q] = std::max(1L, static_cast<long>(rep_ms * 1e3 / std::min(us, again)));
@@ -264,6 +315,13 @@ int main(int argc, char** argv) {
         j.key("integrate_us").value(median(c.us[Case::kFast]));
         j.key("integrate_batch_us").value(median(c.us[Case::kFastBatch]));
         j.key("cost_vs_baseline").value(median(c.us[Case::kFast]) / base_us);
+        j.key("force_constant_batch_us").value(median(c.us[Case::kConstBatch]));
+        j.key("rhs_batch_us").value(median(c.us[Case::kRhsBatch]));
+        j.key("rhs_constant_batch_us").value(median(c.us[Case::kRhsConstBatch]));
+        j.key("immersion_force_ratio")
+            .value(median(c.us[Case::kForceBatch]) / median(c.us[Case::kConstBatch]));
+        j.key("immersion_rhs_ratio")
+            .value(median(c.us[Case::kRhsBatch]) / median(c.us[Case::kRhsConstBatch]));
         if (reference) {
           j.key("reference_us").value(median(c.us[Case::kRef]));
           j.key("reference_batch_us").value(median(c.us[Case::kRefBatch]));
@@ -288,6 +346,15 @@ int main(int argc, char** argv) {
                     c.components, median(c.us[Case::kForce]), median(c.us[Case::kForceBatch]),
                     median(c.us[Case::kFast]), median(c.us[Case::kFastBatch]), ref, refb,
                     ref / median(c.us[Case::kFast]), median(c.us[Case::kFast]) / base_us);
+      }
+      std::printf("\nadded mass at the immersion against constant (batch; us per state)\n");
+      std::printf("%8s %6s %10s %10s %7s %10s %10s %7s\n", "sections", "comps", "force", "force/c",
+                  "ratio", "rhs", "rhs/c", "ratio");
+      for (const auto& c : cases) {
+        const double f = median(c.us[Case::kForceBatch]), fc = median(c.us[Case::kConstBatch]);
+        const double r = median(c.us[Case::kRhsBatch]), rc = median(c.us[Case::kRhsConstBatch]);
+        std::printf("%8d %6d %10.2f %10.2f %7.3f %10.2f %10.2f %7.3f\n", c.stations, c.components,
+                    f, fc, f / fc, r, rc, r / rc);
       }
     }
     return 0;

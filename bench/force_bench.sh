@@ -31,6 +31,13 @@ while read -r c; do
     -v i="$(num integrate_us "$c")" -v ib="$(num integrate_batch_us "$c")" \
     'BEGIN { printf "| %d | %d | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f |", s, n, r, rb, i, ib, r / i, rb / ib }')$'\n'
 done < "$tmp/cases"
+mass_rows=""
+while read -r c; do
+  mass_rows+=$(awk -v s="$(num stations "$c")" -v n="$(num components "$c")" \
+    -v f="$(num force_batch_us "$c")" -v fc="$(num force_constant_batch_us "$c")" \
+    -v r="$(num rhs_batch_us "$c")" -v rc="$(num rhs_constant_batch_us "$c")" \
+    'BEGIN { printf "| %d | %d | %.2f | %.2f | %.3f | %.2f | %.2f | %.3f |", s, n, fc, f, f / fc, rc, r, r / rc }')$'\n'
+done < "$tmp/cases"
 
 # Marginal costs on the 41-section ship and for one component, from the extreme cases.
 case_of() { grep "\"stations\":$1,\"components\":$2," "$tmp/cases" | head -n 1; }
@@ -75,6 +82,16 @@ mkdir -p "$(dirname "$out")"
   echo "| sections | components | reference, one [µs] | reference, batch [µs] | integrate, one [µs] | integrate, batch [µs] | speed-up, one | speed-up, batch |"
   echo "|---|---|---|---|---|---|---|---|"
   printf '%s' "$ref_rows"
+  echo
+  echo "## Added mass at the instantaneous immersion against the constant matrix"
+  echo
+  echo "\`forces.added_mass = immersion\` (the default: per-section tables, two wave elevations per section"
+  echo "for the local draft and its rate, the Lagrange rate terms) against \`constant\` on the same batch;"
+  echo "rhs is \`ShipDynamics::rhs\` (the forces, and with immersion a 6×6 Cholesky of M_RB + A(q) per state)."
+  echo
+  echo "| sections | components | force, constant [µs] | force, immersion [µs] | ratio | rhs, constant [µs] | rhs, immersion [µs] | ratio |"
+  echo "|---|---|---|---|---|---|---|---|"
+  printf '%s' "$mass_rows"
   echo
   echo "The two kernels agree to better than 1e-12 of the force scale on random poses and seas"
   echo "(\`hull_kernel_test\`, every instruction set)."

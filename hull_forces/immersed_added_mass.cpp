@@ -66,7 +66,6 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
   if (d_ref <= 0) return;
   static const wave::WaveField calm;
   const Eigen::Matrix3d R_eq = body_to_earth(equilibrium.phi, equilibrium.theta, equilibrium.psi);
-  double area_eq = 0;
   for (std::size_t j = 0; j < secs.size(); ++j) {
     const Section& sec = secs[j];
     const double keel = sec.points.front().z;
@@ -92,7 +91,6 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
       const LewisSection ls = lewis_section(sd.beam, sd.draft, sd.area, kRho);
       t.a22.push_back(ls.a22_zero);
       t.a33.push_back(ls.a33_inf);
-      t.area.push_back(sd.area);
       if (has_damping_) {
         const double bh = k == 0 ? 0.0 : section_b33(sec, level, g.lpp, omega_heave);
         t.b33h.push_back(bh);
@@ -105,9 +103,8 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
     sections_.push_back(t);
     Table& added = sections_.back();
     if (t.d0 > 0) added.depth_eq = depth_along_vertical(added, calm, 0.0, equilibrium, R_eq);
-    area_eq += t.weight * section_at_draft(sec, draft).area;
   }
-  surge_per_area_ = area_eq > 0 ? 0.05 * mass / area_eq : 0;
+  surge_ = 0.05 * mass;
 }
 
 ImmersedAddedMass::Sample ImmersedAddedMass::interpolate(const std::vector<double>& f,
@@ -160,7 +157,6 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
   const bool c_held = c_raw < kMinVerticalCosine;
   const double c = c_held ? kMinVerticalCosine : c_raw;
   const Eigen::Vector3d v = nu.head<3>(), w = nu.tail<3>();
-  double volume = 0;
   for (const Table& s : sections_) {
     const Eigen::Vector3d r(s.x, 0.0, s.keel_below_g);
     const Eigen::Vector3d p = pose.position + R * r;
@@ -174,10 +170,8 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     double f, df;
     fade(d, s.blend, f, df);
     const Sample a22s = interpolate(s.a22, s.step, d), a33s = interpolate(s.a33, s.step, d);
-    const Sample areas = interpolate(s.area, s.step, d);
     const double wt = s.weight;
     const double a22 = wt * a22s.value * f, a33 = wt * a33s.value * f;
-    const double area = wt * areas.value * f;
     const double x = s.x, za = s.z_g_above_keel - 0.5 * d;
     A(1, 1) += a22;
     A(1, 3) -= a22 * za;
@@ -188,7 +182,6 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     A(2, 2) += a33;
     A(2, 4) -= a33 * x;
     A(4, 4) += a33 * x * x;
-    volume += area;
     if (has_damping_) {
       const double bh = wt * interpolate(s.b33h, s.step, d).value * f;
       const double bp = wt * interpolate(s.b33p, s.step, d).value * f;
@@ -210,22 +203,19 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     const double d_dot = G.dot(nu) + zeta_t / c;
     const double da22 = wt * (a22s.slope * f + a22s.value * df);
     const double da33 = wt * (a33s.slope * f + a33s.value * df);
-    const double darea = surge_per_area_ * wt * (areas.slope * f + areas.value * df);
     // v = (0,1,0,-z_a,0,x), dv/dd = (0,0,0,1/2,0,0); u = (0,0,1,0,-x,0).
     const double va = v(1) - za * w(0) + x * w(2), dva = 0.5 * w(0);
     const double ua = v(2) - x * w(1);
     Vector6 dA_nu = Vector6::Zero();  // dP_j/dd nu
-    dA_nu(0) = darea * v(0);
     dA_nu(1) = da22 * va + a22 * dva;
     dA_nu(3) = -da22 * va * za + a22 * (va * 0.5 + dva * -za);
     dA_nu(5) = da22 * va * x + a22 * dva * x;
     dA_nu(2) = da33 * ua;
     dA_nu(4) = -da33 * ua * x;
-    const double quad =
-        darea * v(0) * v(0) + da22 * va * va + 2 * a22 * va * dva + da33 * ua * ua;
+    const double quad = da22 * va * va + 2 * a22 * va * dva + da33 * ua * ua;
     out.rate_force += -d_dot * dA_nu + 0.5 * quad * G;
   }
-  A(0, 0) = surge_per_area_ * volume;
+  A(0, 0) = surge_;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < i; ++j) A(i, j) = A(j, i);
 }

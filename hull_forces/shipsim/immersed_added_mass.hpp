@@ -10,7 +10,7 @@
 // constant so that at the calm-water equilibrium it equals the level loading draft the constant
 // strip_added_mass uses: at equilibrium A(q) is the constant A.
 //
-// A(q) = sum_j P_j(d_j) with P_j = w_j [a22 v v^T + a33 u u^T] + surge, v = (0,1,0,-z_a,0,x),
+// A(q) = sum_j P_j(d_j) + A11 e1 e1^T with P_j = w_j [a22 v v^T + a33 u u^T], v = (0,1,0,-z_a,0,x),
 // u = (0,0,1,0,-x,0): each section adds a positive semi-definite rank-one (two) term, so
 // M_RB + A(q) is symmetric positive definite at every pose.
 //
@@ -72,7 +72,7 @@ class ImmersedAddedMass {
     double top = 0;             // draft at the deck edge; d is held there above it [m]
     double step = 1;            // node spacing [m]
     double blend = 0;           // fade depth [m]
-    std::vector<double> a22, a33, area, b33h, b33p;  // at d = k step
+    std::vector<double> a22, a33, b33h, b33p;  // at d = k step
   };
   struct Sample {
     double value = 0, slope = 0;  // per m
@@ -82,7 +82,10 @@ class ImmersedAddedMass {
                               const Pose& pose, const Eigen::Matrix3d& R) const;
 
   std::vector<Table> sections_;
-  double surge_per_area_ = 0;  // 0.05 m / (sum w area at equilibrium) [kg/m^3]
+  // Surge: 5 % of the mass at every pose. The rule of thumb has no draft dependence to follow,
+  // and a draft-dependent A11 in Lagrange's form would add 1/2 u^2 dA11/dq, a sinkage force of
+  // order 1e5 N at 6 m/s that nothing else in the model balances.
+  double surge_ = 0;
   bool has_damping_ = false;
 };
 

@@ -183,11 +183,13 @@ TEST(ImmersedAddedMass, MassMatrixStaysSymmetricPositiveDefinite) {
       EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * scale);
       const Matrix6 M = Mrb + A;
       EXPECT_EQ(Eigen::LLT<Matrix6>(M).info(), Eigen::Success);
-      emerged += A.cwiseAbs().maxCoeff() == 0.0;
+      Matrix6 no_surge = A;
+      no_surge(0, 0) = 0;  // surge stays 5 % of the mass (immersed_added_mass.hpp)
+      emerged += no_surge.cwiseAbs().maxCoeff() == 0.0;
       submerged += A(2, 2) > 1.05 * m.properties().added_mass(2, 2);
     }
   }
-  std::printf("random poses: %d with no added mass, %d with more heave added mass than at "
+  std::printf("random poses: %d with no added mass but surge, %d with more heave added mass than at "
               "equilibrium\n", emerged, submerged);
   EXPECT_GT(emerged, 20);
   EXPECT_GT(submerged, 20);
