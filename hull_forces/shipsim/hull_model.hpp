@@ -12,6 +12,7 @@
 #include "shipsim/froude_krylov.hpp"
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/hydrostatics.hpp"
+#include "shipsim/immersed_added_mass.hpp"
 #include "shipsim/linear_model.hpp"
 #include "shipsim/loading.hpp"
 #include "shipsim/manoeuvring.hpp"
@@ -26,9 +27,10 @@ namespace shipsim::hull {
 
 // With forces.model = linear, kHydrostatic holds the restoring -c (x - x_eq), kGravity is zero
 // (weight and buoyancy balance at equilibrium), kFroudeKrylov is the incident-wave force on the
-// mean wetted hull and kDamping is -b nu_r.
+// mean wetted hull and kDamping is -b nu_r. kAddedMassRate: the time-varying added mass's
+// -A' nu + 1/2 nu^T dA/dq nu (forces.added_mass = immersion; shipsim/immersed_added_mass.hpp).
 enum Term { kHydrostatic = 0, kFroudeKrylov, kGravity, kDamping, kManoeuvring, kRudder,
-            kPropulsion, kDiffraction, kWaterOnDeck, kNumTerms };
+            kPropulsion, kDiffraction, kWaterOnDeck, kAddedMassRate, kNumTerms };
 const std::array<std::string, kNumTerms>& term_names();
 using Breakdown = std::array<Vector6, kNumTerms>;
 
@@ -77,6 +79,15 @@ class HullModel {
   const WaterOnDeck& water_on_deck() const { return deck_water_; }
   bool water_on_deck_on() const { return deck_water_.active(); }
 
+  // forces.added_mass = immersion: A(q) follows each section's immersion, and added_mass() is
+  // the A(q) of the last force() call; otherwise (constant, the linear model, a user's
+  // ship.added_mass) it is properties().added_mass.
+  bool added_mass_varies() const { return immersion_on_; }
+  const Matrix6& added_mass() const {
+    return immersion_on_ ? immersed_state_.added_mass : props_.added_mass;
+  }
+  const ImmersedAddedMass& immersed_added_mass() const { return immersed_; }
+
  private:
   std::unique_ptr<Hydrostatics> hydro_;
   PressureIntegrator pressure_;
@@ -121,6 +132,10 @@ class HullModel {
   WaterOnDeck::Result deck_result_;
   const WaterOnDeck::Result& deck_water_at(double t, const StateVector& y);
   bool manoeuvring_on_ = true;
+  bool immersion_on_ = false;           // forces.added_mass = immersion
+  bool immersion_damping_ = false;      // ... and the strip heave/pitch damping follows it
+  ImmersedAddedMass immersed_;
+  ImmersedRadiation immersed_state_;    // of the last force() call
 };
 
 }  // namespace shipsim::hull
