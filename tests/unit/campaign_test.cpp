@@ -203,11 +203,9 @@ TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
     ASSERT_TRUE(s.manoeuvres.surf_riding_t && s.manoeuvres.broaching_t);
     EXPECT_EQ(r.surf_riding_time_s, *s.manoeuvres.surf_riding_t);
     EXPECT_EQ(r.broaching_time_s, *s.manoeuvres.broaching_t);
-    // scenarios/capsize.ini with the added mass at the instantaneous immersion (its header's
-    // 59.2, 7.1 and 68.1 s are with forces.added_mass = constant).
-    EXPECT_NEAR(r.broaching_time_s, 48.2, 0.051);
-    EXPECT_NEAR(r.surf_riding_time_s, 7.2, 0.051);
-    EXPECT_FALSE(r.capsized);  // capsizes at 71.7 s, after the exposure
+    EXPECT_NEAR(r.broaching_time_s, 39.4, 0.051);  // scenarios/capsize.ini's header
+    EXPECT_NEAR(r.surf_riding_time_s, 10.0, 0.051);
+    EXPECT_FALSE(r.capsized);  // capsizes at 43.8 s, after the exposure
   }
   fs::remove_all(d);
 }

@@ -124,7 +124,7 @@ TEST(ImmersedAddedMass, DroppedHullFallsAtGUntilTheKeelTouches) {
 // At the calm-water equilibrium every section is at its loading draft: A(q) is strip_added_mass's
 // constant A and the heave/pitch damping is strip_wave_damping's, to round-off.
 TEST(ImmersedAddedMass, EquilibriumGivesTheConstantStripTheoryValues) {
-  const Config ci = Config::load(kDefault, {"wave.type=none"});
+  const Config ci = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
   const Config cc = Config::load(kDefault, {"wave.type=none", "forces.added_mass=constant"});
   HullModel imm(ci), con(cc);
   ASSERT_TRUE(imm.added_mass_varies());
@@ -155,7 +155,7 @@ TEST(ImmersedAddedMass, EquilibriumGivesTheConstantStripTheoryValues) {
 // Random poses from well clear of the water to deeply submerged, heeled and trimmed, in a steep
 // wave: A(q) symmetric and positive semi-definite, so M_RB + A(q) is positive definite.
 TEST(ImmersedAddedMass, MassMatrixStaysSymmetricPositiveDefinite) {
-  const Config c = Config::load(kDefault, {"wave.type=none"});
+  const Config c = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
   HullModel m(c);
   const double depth = m.properties().depth, draft = m.properties().draft;
   std::mt19937 rng(12);
@@ -210,7 +210,7 @@ TEST(ImmersedAddedMass, EnergyBalanceHoldsWithDampingOff) {
                  "initial.pitch_deg=1.5", "initial.heave_m=" + std::to_string(heave),
                  "ship.roll_damping_ratio=0", "ship.roll_damping_quadratic=0",
                  "ship.heave_pitch_damping=ratios", "ship.heave_damping_ratio=0",
-                 "ship.pitch_damping_ratio=0"});
+                 "ship.pitch_damping_ratio=0", "forces.added_mass=immersion"});
   HullModel model(c);
   model.set_wave_field(wave::WaveField{});
   ASSERT_TRUE(model.added_mass_varies());
@@ -276,7 +276,8 @@ TEST(ImmersedAddedMass, LaggedFormUsesTheInstantaneousMass) {
   std::vector<StateSample> runs[2];
   for (int f = 0; f < 2; ++f) {
     const Config c = Config::load(
-        kDefault, {"integrator.t_end=20", f ? "forces.added_mass_form=lagged-rhs"
+        kDefault, {"integrator.t_end=20", "forces.added_mass=immersion",
+                   f ? "forces.added_mass_form=lagged-rhs"
                                             : "forces.added_mass_form=mass-matrix"});
     HullModel model(c);
     model.set_wave_field(wave::from_config(c));
@@ -304,7 +305,7 @@ TEST(ImmersedAddedMass, LaggedFormUsesTheInstantaneousMass) {
 // An evaluation (forces, A(q), the 6x6 Cholesky) allocates nothing once warmed up.
 TEST(ImmersedAddedMass, EvaluationDoesNotAllocate) {
   if (!shipsim::testing::counts_malloc()) GTEST_SKIP() << "malloc is the sanitizer's in this build";
-  const Config c = Config::load(kDefault, {});
+  const Config c = Config::load(kDefault, {"forces.added_mass=immersion"});
   HullModel model(c);
   model.set_wave_field(wave::from_config(c));
   InProcessForces forces(model);
