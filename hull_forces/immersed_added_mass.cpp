@@ -59,7 +59,22 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
                                      const Eigen::Vector3d& cg, double mass,
                                      const Pose& equilibrium, double blend_depth,
                                      double omega_heave, double omega_pitch) {
-  const auto& secs = g.sections;
+  // The sections as the water meets their sides: a forecastle's side wall continues the hull's, but
+  // the offsets add_superstructures lays inward along the deck (or to a deckhouse) would narrow
+  // the section above the deck edge and spoil the tables' top nodes (Lewis needs the side).
+  std::vector<Section> secs = g.sections;
+  if (g.deck_edge.size() == secs.size()) {
+    for (std::size_t j = 0; j < secs.size(); ++j) {
+      auto& pts = secs[j].points;
+      const Offset edge = g.deck_edge[j];
+      std::size_t k = 0;
+      while (k < pts.size() && !(pts[k].y == edge.y && pts[k].z == edge.z)) ++k;
+      if (k == pts.size()) continue;
+      ++k;
+      while (k < pts.size() && pts[k].y >= edge.y - 1e-9) ++k;
+      pts.resize(k);
+    }
+  }
   has_damping_ = omega_heave > 0;
   double d_ref = 0;
   for (const auto& s : secs) d_ref = std::max(d_ref, draft - s.points.front().z);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <random>
 
@@ -68,7 +69,7 @@ struct Drop {
   int samples = 0;
 };
 Drop drop(const std::string& added_mass) {
-  const Config probe = Config::load(kDefault, {"wave.type=none"});
+  const Config probe = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
   const HullModel sizing(probe);
   const double clearance = 1.0;  // keel 1 m above the water
   const double heave = -(deepest_draft(sizing) + clearance);
@@ -187,6 +188,7 @@ TEST(ImmersedAddedMass, MassMatrixStaysSymmetricPositiveDefinite) {
       no_surge(0, 0) = 0;  // surge stays 5 % of the mass (immersed_added_mass.hpp)
       emerged += no_surge.cwiseAbs().maxCoeff() == 0.0;
       submerged += A(2, 2) > 1.05 * m.properties().added_mass(2, 2);
+      if (std::getenv("SHIPSIM_DEBUG_A")) std::printf("%g %g %g\n", y(idx::z) - at_rest(m)(idx::z), A(2, 2), m.properties().added_mass(2, 2));
     }
   }
   std::printf("random poses: %d with no added mass but surge, %d with more heave added mass than at "
@@ -202,7 +204,7 @@ TEST(ImmersedAddedMass, MassMatrixStaysSymmetricPositiveDefinite) {
 // -1/2 nu^T A' nu (immersed_added_mass.hpp). The work integral rides along as a 14th state of the
 // same RK4 steps, so the residual measures the model, not a quadrature.
 TEST(ImmersedAddedMass, EnergyBalanceHoldsWithDampingOff) {
-  const Config probe = Config::load(kDefault, {"wave.type=none"});
+  const Config probe = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
   const HullModel sizing(probe);
   const double heave = -(deepest_draft(sizing) + 1.0);
   const Config c = Config::load(
@@ -210,7 +212,9 @@ TEST(ImmersedAddedMass, EnergyBalanceHoldsWithDampingOff) {
                  "initial.pitch_deg=1.5", "initial.heave_m=" + std::to_string(heave),
                  "ship.roll_damping_ratio=0", "ship.roll_damping_quadratic=0",
                  "ship.heave_pitch_damping=ratios", "ship.heave_damping_ratio=0",
-                 "ship.pitch_damping_ratio=0", "forces.added_mass=immersion"});
+                 "ship.pitch_damping_ratio=0", "forces.added_mass=immersion",
+                 // water shipped over the bulwark is dissipative by design (water_on_deck.hpp)
+                 "forces.water_on_deck=off"});
   HullModel model(c);
   model.set_wave_field(wave::WaveField{});
   ASSERT_TRUE(model.added_mass_varies());
