@@ -14,8 +14,11 @@ constexpr double kRho = wave::kWaterDensity;
 // Nodes between the keel and the loading draft: a power of two, so the loading draft is a node
 // exactly (d0 / (d0 / 8) == 8) and A at equilibrium is the constant A to round-off.
 constexpr int kNodesToDraft = 8;
-// Below this cos(phi) cos(theta) the body vertical is nearly horizontal: the local draft is held.
+// Below this |cos(phi) cos(theta)| the body vertical is nearly horizontal: the cosine the local
+// draft divides by is held.
 constexpr double kMinVerticalCosine = 0.05;
+// Half-width of the C1 rounding of that hold: c is exact above 0.07, held below 0.03.
+constexpr double kVerticalCosineRounding = 0.02;
 // Time step of the forward difference of the wave elevation (d_j' from the passing wave) [s]:
 // truncation h zeta_tt / 2 ~ 1e-4 m/s, round-off 1e-16 / 1e-4 relative.
 constexpr double kElevationRateStep = 1e-4;
@@ -52,6 +55,48 @@ void fade(double d, double blend, double& f, double& df) {
   const double x = d / blend;
   f = x * x * (3 - 2 * x);
   df = 6 * x * (1 - x) / blend;
+}
+
+// The cosine of the body vertical as the local draft divides by it: its magnitude (a hull past 90
+// degrees of heel or trim measures its sections along the same line; the signed cosine held at
+// kMinVerticalCosine multiplied the keel point's depth by 20 over the whole inverted range, so a
+// tumbling hull swept a section's table in a few steps), held at kMinVerticalCosine and rounded C1
+// there (deck_hold mirrored; a hard max() switched the c' part of G on and off). `dc` is
+// dc/dc_signed.
+void vertical_cosine(double c_signed, double& c, double& dc) {
+  const double w = kVerticalCosineRounding;
+  const double c_raw = std::abs(c_signed);
+  const double sign = c_signed < 0 ? -1.0 : 1.0;
+  const double u = kMinVerticalCosine + w - c_raw;
+  if (u >= 2 * w) {
+    c = kMinVerticalCosine;
+    dc = 0;
+  } else if (u > 0) {
+    c = c_raw + u * u / (4 * w);
+    dc = sign * (1 - u / (2 * w));
+  } else {
+    c = c_raw;
+    dc = sign;
+  }
+}
+
+// The hold at the deck edge, rounded so that A(d) stays C1 there: the table's draft is d below
+// top - cap, top above top + cap and d - (d - top + cap)^2 / (4 cap) between (slope 1 -> 0). A hard
+// clamp left a jump in dA/dd, hence in the rate force, and RK4 crossing it lost energy at O(h^2)
+// (1.85e-3 of the peak in EnergyBalanceHoldsWithDampingOff, where the tumbling hull takes its
+// sections through the deck edge many times). `gp` is d(table draft)/d(d).
+void deck_hold(double d, double top, double cap, double& held_d, double& gp) {
+  if (d >= top + cap) {
+    held_d = top;
+    gp = 0;
+  } else if (cap > 0 && d > top - cap) {
+    const double u = d - top + cap;
+    held_d = d - u * u / (4 * cap);
+    gp = 1 - u / (2 * cap);
+  } else {
+    held_d = d;
+    gp = 1;
+  }
 }
 }  // namespace
 
@@ -95,6 +140,8 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
     t.step = t.d0 > 0 ? t.d0 / kNodesToDraft : d_ref / kNodesToDraft;
     // Half the loading draft at most: the section is at full strength at equilibrium.
     t.blend = t.d0 > 0 ? std::min(blend_depth, 0.5 * t.d0) : blend_depth;
+    // Half a node spacing, and never reaching the loading draft (A there is the constant A).
+    t.cap = std::max(0.0, std::min(0.5 * t.step, 0.5 * (t.top - t.d0)));
     const int n = static_cast<int>(std::ceil(t.top / t.step)) + 2;
     for (int k = 0; k < n; ++k) {
       // The loading draft itself at its node (the constant strip_added_mass's numbers); the
@@ -147,7 +194,9 @@ double ImmersedAddedMass::depth_along_vertical(const Table& s, const wave::WaveF
                                                const Eigen::Matrix3d& R) const {
   const Eigen::Vector3d p = pose.position + R * Eigen::Vector3d(s.x, 0.0, s.keel_below_g);
   const double zeta = wave::Kinematics(field).elevation(p.x(), p.y(), t);
-  return (p.z() + zeta) / std::max(R(2, 2), kMinVerticalCosine);
+  double c, dc;
+  vertical_cosine(R(2, 2), c, dc);
+  return (p.z() + zeta) / c;
 }
 
 double ImmersedAddedMass::section_draft(std::size_t j, const wave::WaveField& field, double t,
@@ -155,7 +204,9 @@ double ImmersedAddedMass::section_draft(std::size_t j, const wave::WaveField& fi
   const Table& s = sections_[j];
   const Eigen::Matrix3d R = body_to_earth(pose.phi, pose.theta, pose.psi);
   const double d = s.d0 + (depth_along_vertical(s, field, t, pose, R) - s.depth_eq);
-  return std::clamp(d, 0.0, s.top);
+  double held_d, gp;
+  deck_hold(std::max(d, 0.0), s.top, s.cap, held_d, gp);
+  return held_d;
 }
 
 void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const Pose& pose,
@@ -169,8 +220,8 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
   const wave::Kinematics kin(field);
   const Eigen::Vector3d k = R.row(2).transpose();  // earth down in body axes
   const double c_raw = R(2, 2);
-  const bool c_held = c_raw < kMinVerticalCosine;
-  const double c = c_held ? kMinVerticalCosine : c_raw;
+  double c, dc;
+  vertical_cosine(c_raw, c, dc);
   const Eigen::Vector3d v = nu.head<3>(), w = nu.tail<3>();
   for (const Table& s : sections_) {
     const Eigen::Vector3d r(s.x, 0.0, s.keel_below_g);
@@ -180,8 +231,9 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     const double d_raw = s.d0 + (depth_z / c - s.depth_eq);
     if (d_raw <= 0) continue;
     ++out.wet_sections;
-    const bool held = d_raw >= s.top;
-    const double d = held ? s.top : d_raw;
+    double d, gp;
+    deck_hold(d_raw, s.top, s.cap, d, gp);
+    const bool held = gp == 0;
     double f, df;
     fade(d, s.blend, f, df);
     const Sample a22s = interpolate(s.a22, s.step, d), a33s = interpolate(s.a33, s.step, d);
@@ -212,10 +264,10 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     Vector6 G;
     G.head<3>() = k / c;
     G.tail<3>() = r.cross(k) / c;
-    if (!c_held) G.tail<3>() -= (depth_z / (c * c)) * Eigen::Vector3d::UnitZ().cross(k);
+    if (dc != 0) G.tail<3>() -= (dc * depth_z / (c * c)) * Eigen::Vector3d::UnitZ().cross(k);
     const double zeta_t = (kin.elevation(p.x(), p.y(), t + kElevationRateStep) - zeta) /
                           kElevationRateStep;
-    const double d_dot = G.dot(nu) + zeta_t / c;
+    const double d_dot = gp * (G.dot(nu) + zeta_t / c);  // of the held draft
     const double da22 = wt * (a22s.slope * f + a22s.value * df);
     const double da33 = wt * (a33s.slope * f + a33s.value * df);
     // v = (0,1,0,-z_a,0,x), dv/dd = (0,0,0,1/2,0,0); u = (0,0,1,0,-x,0).
@@ -228,7 +280,7 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     dA_nu(2) = da33 * ua;
     dA_nu(4) = -da33 * ua * x;
     const double quad = da22 * va * va + 2 * a22 * va * dva + da33 * ua * ua;
-    out.rate_force += -d_dot * dA_nu + 0.5 * quad * G;
+    out.rate_force += -d_dot * dA_nu + 0.5 * quad * gp * G;
   }
   A(0, 0) = surge_;
   for (int i = 0; i < 6; ++i)

@@ -70,6 +70,7 @@ class ImmersedAddedMass {
     double d0 = 0;              // draft at the loading condition (0: dry there) [m]
     double depth_eq = 0;        // depth along the body vertical at equilibrium (wet only) [m]
     double top = 0;             // draft at the deck edge; d is held there above it [m]
+    double cap = 0;             // half-width of the C1 rounding of that hold [m] (0: a hard clamp)
     double step = 1;            // node spacing [m]
     double blend = 0;           // fade depth [m]
     std::vector<double> a22, a33, b33h, b33p;  // at d = k step
