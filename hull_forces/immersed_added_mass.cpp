@@ -140,8 +140,9 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
     t.step = t.d0 > 0 ? t.d0 / kNodesToDraft : d_ref / kNodesToDraft;
     // Half the loading draft at most: the section is at full strength at equilibrium.
     t.blend = t.d0 > 0 ? std::min(blend_depth, 0.5 * t.d0) : blend_depth;
-    // Half a node spacing, and never reaching the loading draft (A there is the constant A).
-    t.cap = std::max(0.0, std::min(0.5 * t.step, 0.5 * (t.top - t.d0)));
+    // A quarter node spacing (0.08 m on the A-2: 5.0e-5 of the energy test, 5.1e-5 at a half), and
+    // never reaching the loading draft (A there is the constant A).
+    t.cap = std::max(0.0, std::min(0.25 * t.step, 0.5 * (t.top - t.d0)));
     const int n = static_cast<int>(std::ceil(t.top / t.step)) + 2;
     for (int k = 0; k < n; ++k) {
       // The loading draft itself at its node (the constant strip_added_mass's numbers); the
