@@ -274,6 +274,40 @@ TEST(ImmersedAddedMass, EnergyBalanceHoldsWithDampingOff) {
   EXPECT_GT(rate_work, 1e-2 * peak);
 }
 
+// The rate force is continuous where sections reach their deck edge (the hold is rounded C1): the
+// hull sinks level through every deck edge and forecastle top at a heave and pitch velocity, and
+// the largest change of the rate force between neighbouring depths halves with the spacing. A
+// jump (the hard clamp's dA/dd -> 0) keeps it at the jump's size: the ratio near 1.
+TEST(ImmersedAddedMass, RateForceIsContinuousAtTheDeckEdge) {
+  const Config c = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
+  const HullModel m(c);
+  const auto& am = m.immersed_added_mass();
+  const wave::WaveField calm;
+  Vector6 nu = Vector6::Zero();
+  nu(2) = 1.0;   // heave [m/s]
+  nu(4) = 0.05;  // pitch [rad/s]
+  const auto largest_change = [&](double dz) {
+    Pose p = pose_of(at_rest(m));
+    const double z0 = p.position.z();
+    const Eigen::Matrix3d R = body_to_earth(p.phi, p.theta, p.psi);
+    ImmersedRadiation out;
+    Vector6 last = Vector6::Zero();
+    double worst = 0;
+    const int n = static_cast<int>(std::lround(2.6 / dz));  // past the forecastle tops
+    for (int k = 0; k <= n; ++k) {
+      p.position.z() = z0 + k * dz;
+      am.evaluate(calm, 0.0, p, R, nu, out);
+      if (k > 0) worst = std::max(worst, (out.rate_force - last).norm());
+      last = out.rate_force;
+    }
+    return worst;
+  };
+  const double fine = largest_change(1e-4), coarse = largest_change(2e-4);
+  std::printf("largest change of the rate force: %.4g N per 0.1 mm, %.4g N per 0.2 mm\n", fine,
+              coarse);
+  EXPECT_LT(fine, 0.6 * coarse);
+}
+
 // The lagged-rhs reproduction form runs with the instantaneous A: the default scenario to 20 s
 // stays close to the mass-matrix answer (the A-2's coupling is weak: spectral radius well below 1).
 TEST(ImmersedAddedMass, LaggedFormUsesTheInstantaneousMass) {
