@@ -6,9 +6,9 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <regex>
 #include <stdexcept>
 
 namespace shipsim::logs {
@@ -30,16 +30,34 @@ std::uint16_t be16(const std::uint8_t* p) {
 }  // namespace
 
 bool UdpmTap::parse(const std::string& url, std::string& group, int& port, long& recv_buf) {
-  static const std::regex re(R"(^udpm://([0-9.]+):([0-9]+)(\?(.*))?$)");
-  std::smatch m;
-  if (!std::regex_match(url, m, re)) return false;
-  group = m[1];
-  port = std::stoi(m[2]);
+  // udpm://GROUP:PORT[?OPTIONS], GROUP of digits and dots; recv_buf_size=N among the options.
+  // (By hand, not std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized in the sanitizer build.)
+  const std::string scheme = "udpm://";
+  if (url.compare(0, scheme.size(), scheme) != 0) return false;
+  const std::size_t colon = url.find(':', scheme.size());
+  if (colon == std::string::npos || colon == scheme.size()) return false;
+  group = url.substr(scheme.size(), colon - scheme.size());
+  if (group.find_first_not_of("0123456789.") != std::string::npos) return false;
+  const std::size_t query = url.find('?', colon + 1);
+  const std::string digits = url.substr(colon + 1, query == std::string::npos ? std::string::npos
+                                                                               : query - colon - 1);
+  if (digits.empty() || digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  port = std::stoi(digits);
   if (port < 1 || port > 65535) return false;
-  const std::string opts = m[4];
-  static const std::regex rb(R"((^|&)recv_buf_size=([0-9]+))");
-  std::smatch b;
-  if (std::regex_search(opts, b, rb)) recv_buf = std::stol(b[2]);
+  if (query == std::string::npos) return true;
+  const std::string opts = url.substr(query + 1);
+  for (std::size_t at = 0; at <= opts.size();) {
+    const std::size_t amp = std::min(opts.find('&', at), opts.size());
+    const std::string opt = opts.substr(at, amp - at);
+    const std::string key = "recv_buf_size=";
+    if (opt.compare(0, key.size(), key) == 0) {
+      const std::string n = opt.substr(key.size());
+      if (!n.empty() && n.size() <= 12 && n.find_first_not_of("0123456789") == std::string::npos)
+        recv_buf = std::stol(n);
+    }
+    at = amp + 1;
+  }
   return true;
 }
 
