@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "allocation_counter.hpp"
+#include "in_process_run.hpp"
 #include "inprocess.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
@@ -28,13 +29,7 @@ namespace {
 const std::string kDefault = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
 constexpr double kG = wave::kGravity;
 
-struct StateLog final : Recorder {
-  std::vector<StateSample> states;
-  void run_info(const RunSettings&, const Config&) override {}
-  void state(const StateSample& s) override { states.push_back(s); }
-  void stats(const IntervalStats&) override {}
-  void event(const RunEvent&) override {}
-};
+using shipsim::testing::StateLog;  // tests/support/in_process_run.hpp
 
 Pose pose_of(const StateVector& y) {
   Pose p;
