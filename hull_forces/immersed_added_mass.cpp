@@ -241,15 +241,7 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     const double wt = s.weight;
     const double a22 = wt * a22s.value * f, a33 = wt * a33s.value * f;
     const double x = s.x, za = s.z_g_above_keel - 0.5 * d;
-    A(1, 1) += a22;
-    A(1, 3) -= a22 * za;
-    A(1, 5) += a22 * x;
-    A(3, 3) += a22 * za * za;
-    A(3, 5) -= a22 * za * x;
-    A(5, 5) += a22 * x * x;
-    A(2, 2) += a33;
-    A(2, 4) -= a33 * x;
-    A(4, 4) += a33 * x * x;
+    add_section_added_mass(A, a22, a33, x, za);
     if (has_damping_) {
       const double bh = wt * interpolate(s.b33h, s.step, d).value * f;
       const double bp = wt * interpolate(s.b33p, s.step, d).value * f;

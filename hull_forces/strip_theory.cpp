@@ -67,15 +67,7 @@ Matrix6 strip_added_mass(const HullGeometry& g, double draft, double lcg, double
     // Body z (down from G) of mid-draft: where the sectional sway added-mass force acts.
     const double za = kg - (draft + secs[j].points.front().z) / 2;
     const double a22 = w * ls.a22_zero, a33 = w * ls.a33_inf;
-    A(1, 1) += a22;
-    A(1, 3) -= a22 * za;
-    A(1, 5) += a22 * x;
-    A(3, 3) += a22 * za * za;
-    A(3, 5) -= a22 * za * x;
-    A(5, 5) += a22 * x * x;
-    A(2, 2) += a33;
-    A(2, 4) -= a33 * x;
-    A(4, 4) += a33 * x * x;
+    add_section_added_mass(A, a22, a33, x, za);
   }
   A(0, 0) = 0.05 * mass;
   // Symmetric by construction.
