@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "in_process_run.hpp"
@@ -223,8 +222,13 @@ TEST(WaterOnDeck, AHighEnoughBulwarkShipsNoWater) {
   std::ifstream in(kSource + "/hulls/fishing_vessel.hull");
   std::stringstream text;
   text << in.rdbuf();
-  const std::string high = std::regex_replace(text.str(), std::regex("\nbulwark 1\\.0 "), "\nbulwark 10.0 ");
-  ASSERT_NE(high, text.str());
+  // Plain find/replace, not std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized in the
+  // sanitizer build.
+  std::string high = text.str();
+  const std::string key = "\nbulwark 1.0 ";
+  const auto at = high.find(key);
+  ASSERT_NE(at, std::string::npos);
+  high.replace(at, key.size(), "\nbulwark 10.0 ");
   const std::string path = write_file("high_bulwark.hull", high);
   auto max_water = [](const std::vector<StateSample>& s) {
     double v = 0;
