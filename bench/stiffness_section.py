@@ -159,12 +159,19 @@ def main():
             points.append(((hkey, hv), (tkey, tv), by))
             w(f"| {tv} | {hv} | {g3(float(hv) / float(tv))} | " + " | ".join(cell(by[m]) if m in by else "–" for m in methods) + " |")
     w("")
-    # The servo pole dominates once h/T passes the ship's h|lambda|: the test's estimate follows h/T.
-    ratios = [r["max_h_lambda"] / (float(point_value(r, hkey)) / float(point_value(r, tkey)))
-              for r in ht["runs"] if not r.get("error") and r["max_h_lambda"] > 0 and float(point_value(r, tkey)) <= 0.1]
-    if ratios:
-        w(f"- With T ≤ 0.1 s the eigenvalue estimate is the servo's: max h|λ| / (h/T) lies in "
-          f"{min(ratios):.3f}–{max(ratios):.3f} over those runs.")
+    # Eq. 43's estimate against the servo's pole 1/T: the ratio max h|lambda| / (h/T) per T. Where
+    # it is 1 the servo sets the estimate; where it is larger, something else on the run does.
+    by_T = {}
+    for r in ht["runs"]:
+        if r.get("error") or outcome(r)[0] == "diverged" or not r["max_h_lambda"] > 0:
+            continue
+        tv = float(point_value(r, tkey))
+        by_T.setdefault(tv, []).append(r["max_h_lambda"] / (float(point_value(r, hkey)) / tv))
+    if by_T:
+        w("- Eq. 43's largest estimate over a run against the servo's pole, max h|λ| / (h/T): " +
+          ", ".join(f"{min(v):.3g}–{max(v):.3g} at T = {tv:g} s ({len(v)} runs)" for tv, v in sorted(by_T.items())) +
+          ". Where the ratio is 1 the steering gear sets the estimate; where it is larger, the run's largest "
+          "estimate comes from something other than the servo's pole.")
     flagged = [r for r in ht["runs"] if r.get("stiff_detected_eigen")]
     unflagged = [r for r in ht["runs"] if not r.get("stiff_detected_eigen") and not r.get("error")]
     if flagged:
@@ -179,9 +186,12 @@ def main():
     h0 = f"{study['h_s']:g}"
     for m in ("rk4", "radau-iia-3"):
         row = {tv: by.get(m) for (_, hv), (_, tv), by in points if hv == h0}
-        ts = {tv: outcome(r)[1] for tv, r in row.items() if r}
+        ts = {tv: outcome(r) for tv, r in row.items() if r}
         if len(ts) >= 2:
-            w(f"- {m} at h = {h0} s: capsize " + ", ".join(f"{f3(t) if t is not None else 'none'} s at T = {tv} s" for tv, t in ts.items()) + ".")
+            def said(o):
+                kind, t = o
+                return f"capsize at {f3(t)} s" if t is not None else {"none": "no capsize"}.get(kind, kind)
+            w(f"- {m} at h = {h0} s: " + ", ".join(f"{said(o)} at T = {tv} s" for tv, o in ts.items()) + ".")
     # Cost of stiffness for the implicit methods: Newton iterations per step.
     for m in ("radau-iia-3", "sdirk4", "gauss-legendre-2"):
         per = {}

@@ -18,7 +18,9 @@ ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
 }
 
 double ShipDynamics::lagged_spectral_radius() const {
-  const Matrix6 jacobi = mass_diag_.cwiseInverse().asDiagonal() * mass_offdiag_;
+  // Dynamic size on purpose: Eigen's EigenSolver at a fixed 6x6 costs about a minute of compile
+  // time (more under the sanitizers), for a value computed once per run.
+  const Eigen::MatrixXd jacobi = mass_diag_.cwiseInverse().asDiagonal() * mass_offdiag_;
   return jacobi.eigenvalues().cwiseAbs().maxCoeff();
 }
 
