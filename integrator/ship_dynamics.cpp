@@ -1,8 +1,8 @@
 #include "shipsim/ship_dynamics.hpp"
 
 #include <algorithm>
+#include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace shipsim {
@@ -18,10 +18,24 @@ ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
 }
 
 double ShipDynamics::lagged_spectral_radius() const {
-  // Dynamic size on purpose: Eigen's EigenSolver at a fixed 6x6 costs about a minute of compile
-  // time (more under the sanitizers), for a value computed once per run.
-  const Eigen::MatrixXd jacobi = mass_diag_.cwiseInverse().asDiagonal() * mass_offdiag_;
-  return jacobi.eigenvalues().cwiseAbs().maxCoeff();
+  // Gelfand's formula rho(J) = lim ||J^k||^(1/k) with k = 2^m by normalised repeated squaring:
+  // P_m = J^(2^m) = exp(L_m) A_m with ||A_m|| = 1, so L_{m+1} = 2 L_m + ln ||A_m^2||. At
+  // k = 2^60 the polynomial factor of a Jordan block is gone to round-off. (Eigen's EigenSolver
+  // would do it too, at ~20 s of compile time for one number per run.)
+  Matrix6 a = mass_diag_.cwiseInverse().asDiagonal() * mass_offdiag_;
+  double n = a.norm();
+  if (n == 0) return 0;
+  a /= n;
+  double log_norm = std::log(n), k = 1;
+  for (int m = 0; m < 60; ++m) {
+    a = (a * a).eval();
+    n = a.norm();
+    if (n == 0) return 0;  // nilpotent
+    a /= n;
+    log_norm = 2 * log_norm + std::log(n);
+    k *= 2;
+  }
+  return std::exp(log_norm / k);
 }
 
 void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>& Y,
