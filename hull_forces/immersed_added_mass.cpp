@@ -14,6 +14,11 @@ constexpr double kRho = wave::kWaterDensity;
 // Nodes between the keel and the loading draft: a power of two, so the loading draft is a node
 // exactly (d0 / (d0 / 8) == 8) and A at equilibrium is the constant A to round-off.
 constexpr int kNodesToDraft = 8;
+// The wave damping tables take every second node: a Frank close-fit solve costs ~2 ms (the
+// Lewis added mass ~1 us), and half the nodes halve the start-up of forces.added_mass =
+// immersion. The loading draft (node 8) stays a node; B33(d) is smooth between nodes.
+constexpr int kDampingNodeStride = 2;
+static_assert(kNodesToDraft % kDampingNodeStride == 0, "the loading draft must be a damping node");
 // Below this |cos(phi) cos(theta)| the body vertical is nearly horizontal: the cosine the local
 // draft divides by is held.
 constexpr double kMinVerticalCosine = 0.05;
@@ -154,13 +159,18 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
       const LewisSection ls = lewis_section(sd.beam, sd.draft, sd.area, kRho);
       t.a22.push_back(ls.a22_zero);
       t.a33.push_back(ls.a33_inf);
-      if (has_damping_) {
-        const double bh = k == 0 ? 0.0 : section_b33(sec, level, g.lpp, omega_heave);
-        t.b33h.push_back(bh);
-        t.b33p.push_back(k == 0 || omega_pitch == omega_heave
-                             ? bh
-                             : section_b33(sec, level, g.lpp, omega_pitch));
-      }
+    }
+    // Damping nodes reach as far past the top as the added mass's (two spacings, for the
+    // interpolation's slopes there).
+    const int nb = static_cast<int>(std::ceil(t.top / (kDampingNodeStride * t.step))) + 2;
+    for (int kb = 0; has_damping_ && kb < nb; ++kb) {
+      const int k = kb * kDampingNodeStride;
+      const double level = (k == kNodesToDraft && t.d0 > 0) ? draft : keel + k * t.step;
+      const double bh = k == 0 ? 0.0 : section_b33(sec, level, g.lpp, omega_heave);
+      t.b33h.push_back(bh);
+      t.b33p.push_back(k == 0 || omega_pitch == omega_heave
+                           ? bh
+                           : section_b33(sec, level, g.lpp, omega_pitch));
     }
     // Wet at equilibrium: d = d0 + (depth - depth at equilibrium); dry: d = depth.
     sections_.push_back(t);
@@ -243,8 +253,9 @@ void ImmersedAddedMass::evaluate(const wave::WaveField& field, double t, const P
     const double x = s.x, za = s.z_g_above_keel - 0.5 * d;
     add_section_added_mass(A, a22, a33, x, za);
     if (has_damping_) {
-      const double bh = wt * interpolate(s.b33h, s.step, d).value * f;
-      const double bp = wt * interpolate(s.b33p, s.step, d).value * f;
+      const double bstep = kDampingNodeStride * s.step;
+      const double bh = wt * interpolate(s.b33h, bstep, d).value * f;
+      const double bp = wt * interpolate(s.b33p, bstep, d).value * f;
       out.b33 += bh;
       out.b35 -= x * bh;
       out.b55 += x * x * bp;

@@ -71,9 +71,10 @@ class ImmersedAddedMass {
     double depth_eq = 0;        // depth along the body vertical at equilibrium (wet only) [m]
     double top = 0;             // draft at the deck edge; d is held there above it [m]
     double cap = 0;             // half-width of the C1 rounding of that hold [m] (0: a hard clamp)
-    double step = 1;            // node spacing [m]
+    double step = 1;            // node spacing of the added mass [m]
     double blend = 0;           // fade depth [m]
-    std::vector<double> a22, a33, b33h, b33p;  // at d = k step
+    std::vector<double> a22, a33;  // at d = k step
+    std::vector<double> b33h, b33p;  // at d = 2 k step (every second node: wave damping costs)
   };
   struct Sample {
     double value = 0, slope = 0;  // per m

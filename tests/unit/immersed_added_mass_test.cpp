@@ -19,6 +19,7 @@
 #include "shipsim/config.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/integrator.hpp"
+#include "shipsim/radiation_2d.hpp"
 #include "shipsim/ship_dynamics.hpp"
 #include "shipsim/simulation.hpp"
 
@@ -146,6 +147,41 @@ TEST(ImmersedAddedMass, EquilibriumGivesTheConstantStripTheoryValues) {
     EXPECT_LT((bi[k] - bc[k]).norm(), 1e-11 * bc[k].norm()) << term_names()[k];
   }
   EXPECT_GT(bc[kDamping].norm(), 0.0);
+}
+
+// Off the nodes: the heave wave damping tables (every second node, a Frank close-fit solve
+// each) against strip_wave_damping solved directly at the sunk or lifted draft, for parallel
+// sinkages between the damping nodes and below the lowest deck edge (freeboard 0.42 m; above
+// it the tables hold the section at its deck edge, the direct solve walls it up). Measured
+// 0.20-0.97 % with every second node, 0.01-0.47 % with every node (the rest is the end
+// sections' fade, which the direct solve does not have); 1.5 % is far inside strip theory's
+// own uncertainty and still catches a table on the wrong nodes (several %).
+TEST(ImmersedAddedMass, HeaveDampingBetweenTheNodesMatchesADirectSolve) {
+  const Config ci = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
+  HullModel m(ci);
+  ASSERT_TRUE(m.added_mass_varies());
+  const HullGeometry& g = m.hydrostatics().geometry();
+  const StripWaveDamping& s0 = m.strip_damping();
+  const double draft = m.properties().draft;
+  // The loading draft the tables were built at is the one strip_damping() was solved at.
+  ASSERT_NEAR(strip_wave_damping(g, draft, 0.0, s0.omega_heave, s0.omega_pitch).b33, s0.b33,
+              1e-9 * s0.b33);
+  const wave::WaveField calm;
+  const Vector6 still = Vector6::Zero();
+  for (double dz : {-0.37, -0.11, 0.07, 0.19, 0.31}) {
+    StateVector y = at_rest(m);
+    y(idx::z) += dz;
+    const Pose pose = pose_of(y);
+    ImmersedRadiation out;
+    m.immersed_added_mass().evaluate(calm, 0.0, pose,
+                                     body_to_earth(pose.phi, pose.theta, pose.psi), still, out);
+    // The section drafts grow by dz along the body vertical (cos theta of the equilibrium trim).
+    const double level = draft + dz / std::cos(pose.theta);
+    const double direct = strip_wave_damping(g, level, 0.0, s0.omega_heave, s0.omega_pitch).b33;
+    std::printf("sinkage %+.2f m: B33 tables %.6e, direct %.6e N s/m (%.3f %%)\n", dz, out.b33,
+                direct, 100 * (out.b33 / direct - 1));
+    EXPECT_NEAR(out.b33, direct, 0.015 * direct) << "sinkage " << dz << " m";
+  }
 }
 
 // Random poses from well clear of the water to deeply submerged, heeled and trimmed, in a steep
