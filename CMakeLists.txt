@@ -36,6 +36,20 @@ if(SHIPSIM_SANITIZE)
   target_link_options(shipsim_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# GCC 12's <regex> trips -Wmaybe-uninitialized (an error here) in the sanitizer build only, so a
+# Release build would not show it: refuse it at configure time in every build.
+file(GLOB_RECURSE shipsim_sources ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/*/*.hpp)
+foreach(f ${shipsim_sources})
+  if(NOT f MATCHES "/build[^/]*/")
+    file(STRINGS ${f} regex_include REGEX "^[ \t]*#[ \t]*include[ \t]*<regex>")
+    if(regex_include)
+      message(FATAL_ERROR "${f}: includes <regex>; GCC 12 warns falsely inside it under the "
+        "sanitizers (-Werror): parse by hand")
+    endif()
+  endif()
+endforeach()
+
 shipsim_lcm_types(shipsim_lcmtypes ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes)
 include(LcmJava)
 shipsim_lcm_java_jar(${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes)

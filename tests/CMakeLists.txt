@@ -56,41 +56,48 @@ target_link_libraries(view_data_test PRIVATE shipsim_viewer)
 
 # Integration tests of the process network (each in its own network namespace).
 find_program(UNSHARE unshare REQUIRED)
+# shipsim_net_test(name script [PARALLEL])
 function(shipsim_net_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/${script})
-  # One process network at a time: with three or more on two cores, lcm-logger 1.3.1 (a 31-message
-  # queue that drops the newest) loses messages even at real-time priority; the summary reports
-  # such losses as seq gaps, but these tests compare whole logs.
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
-    TIMEOUT 300 RUN_SERIAL TRUE)
+    TIMEOUT 300)
+  # Each test's network lives in its own namespace, so tests never cross. PARALLEL tests assert
+  # nothing about time (logs compared whole, seq gaps, exit codes): they run beside other tests,
+  # as a user's run beside a busy machine (the launcher's recorder loses nothing there: the
+  # loaded_loss test). The others time something (real-time pacing, a kill noticed within so
+  # many seconds, wake-ups, a browser's load) and run alone.
+  if(NOT "${ARGN}" STREQUAL "PARALLEL")
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endfunction()
-shipsim_net_test(launch_default launch_default.sh)
+shipsim_net_test(launch_default launch_default.sh PARALLEL)
 # Three launches beside a CPU hog and a disk writer lose no message (issue 14).
 shipsim_net_test(loaded_loss loaded_loss.sh)
 # shipsim-record's udpm tap records what LCM delivers, without a wake-up per message (issue 14).
 shipsim_net_test(record_tap record_tap.sh)
-shipsim_net_test(run_matches_launch run_matches_launch.sh)
+shipsim_net_test(run_matches_launch run_matches_launch.sh PARALLEL)
 # (every registry method, fixed and adaptive, twice each: about 130 s on 2 shared cores)
-set_tests_properties(run_matches_launch PROPERTIES TIMEOUT 600)
-shipsim_net_test(concurrent_launches concurrent_launches.sh)
+set_tests_properties(run_matches_launch PROPERTIES TIMEOUT 600
+  COST 1000)  # the longest test: started first in a clone with no timing history yet
+shipsim_net_test(concurrent_launches concurrent_launches.sh PARALLEL)
 # A user's --lcm-url locks its force port too (issue 14).
-shipsim_net_test(user_url_lock user_url_lock.sh)
+shipsim_net_test(user_url_lock user_url_lock.sh PARALLEL)
 shipsim_net_test(hull_killed hull_killed.sh)
-shipsim_net_test(bad_input bad_input.sh)
+shipsim_net_test(bad_input bad_input.sh PARALLEL)
 shipsim_net_test(follow follow.sh)
-shipsim_net_test(from_log from_log.sh)
+shipsim_net_test(from_log from_log.sh PARALLEL)
 # A mesh hull (STL, the user's loading and coefficients) through the network, bit-identical to one process.
-shipsim_net_test(stl_launch stl_launch.sh)
+shipsim_net_test(stl_launch stl_launch.sh PARALLEL)
 shipsim_net_test(lua_autopilot lua_autopilot.sh)
 # The browser view in headless chromium (skipped, exit 77, where chromium is not installed).
 shipsim_net_test(viewer_page viewer_page.sh)
 shipsim_net_test(viewer_live viewer_live.sh)
 set_tests_properties(viewer_page viewer_live PROPERTIES SKIP_RETURN_CODE 77)
-shipsim_net_test(manoeuvre_summary manoeuvre_summary.sh)
-shipsim_net_test(log_tools log_tools.sh)
+shipsim_net_test(manoeuvre_summary manoeuvre_summary.sh PARALLEL)
+shipsim_net_test(log_tools log_tools.sh PARALLEL)
 # shipsim-log eigen (issue 13): the roll pair and the servo mode of a roll-decay run, consistency.
-shipsim_net_test(eigen_tool eigen_tool.sh)
+shipsim_net_test(eigen_tool eigen_tool.sh PARALLEL)
 # The front doors (issue 17): one option family, defaults from any directory, one-line refusals,
 # warnings, interruption keeping the log and the summary, help, summary and CSV formats.
 shipsim_net_test(front_doors front_doors.sh)
@@ -106,7 +113,7 @@ target_link_libraries(lcm_wire_test PRIVATE shipsim_lcm)
 # Faults: garbage on every channel (tests/tools/inject.cpp publishes it), injected loss.
 add_executable(shipsim-inject tools/inject.cpp)
 target_link_libraries(shipsim-inject PRIVATE shipsim_lcmtypes shipsim_lcm shipsim_common shipsim_warnings)
-shipsim_net_test(garbage garbage.sh)
+shipsim_net_test(garbage garbage.sh PARALLEL)
 shipsim_net_test(loss loss.sh)
 # Real-time mode: pacing, overruns reported, the asynchronous autopilot; lock-step the default.
 shipsim_net_test(realtime realtime.sh)
