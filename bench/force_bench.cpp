@@ -6,7 +6,7 @@
 // Jacobian request). Times are the thread's CPU time; every figure is the median over --repeats repetitions,
 // and repetitions run the cases in turn, so a busy machine slows every case alike and the ratios
 // stay meaningful. The added mass at the instantaneous immersion (forces.added_mass = immersion,
-// the default) is timed against the constant matrix (forces.added_mass = constant) on the same
+// opt-in) is timed against the constant matrix (forces.added_mass = constant) on the same
 // batch, for the force alone and for the whole right-hand side (ShipDynamics::rhs: forces, the
 // 6x6 factorisation of M_RB + A(q) and the solve).
 #include <algorithm>
@@ -134,7 +134,8 @@ hull::Pose pose_of(const StateVector& y) {
 
 struct Case {
   int stations = 0, components = 0, vertices = 0, triangles = 0;
-  std::unique_ptr<HullModel> model, constant;  // forces.added_mass = immersion, constant
+  // The scenario's defaults (timed in the main table), and forces.added_mass set explicitly.
+  std::unique_ptr<HullModel> model, constant, immersed;
   std::unique_ptr<DirectForces> forces_imm, forces_const;
   std::unique_ptr<ShipDynamics> rhs_imm, rhs_const;
   ode::Mat Y, F;  // the batch as one matrix, for the right-hand side
@@ -145,7 +146,7 @@ struct Case {
   std::vector<hull::Pose> pose;
   // Timings per repetition [us per state].
   enum { kForce, kForceBatch, kFast, kFastBatch, kRef, kRefBatch, kScalar, kScalarBatch,
-         kConstBatch, kRhsBatch, kRhsConstBatch, kNum };
+         kConstBatch, kImmBatch, kRhsBatch, kRhsConstBatch, kNum };
   std::vector<double> us[kNum];
   long count[kNum] = {};  // evaluations per repetition (calibrated)
 };
@@ -175,6 +176,8 @@ void evaluate(Case& c, int q, int& next) {
       sum += c.model->force(t, c.y[i])(3);
     } else if (q == Case::kConstBatch) {
       sum += c.constant->force(t, c.y[i])(3);
+    } else if (q == Case::kImmBatch) {
+      sum += c.immersed->force(t, c.y[i])(3);
     } else {
       hull::PressureForce pf;
       if (q == Case::kFast || q == Case::kFastBatch) {
@@ -258,12 +261,16 @@ int main(int argc, char** argv) {
         c.constant = std::make_unique<HullModel>(Config::load(
             "", {"ship.hull=" + hull, "ship.stations=" + std::to_string(ns), "wave.type=none",
                  "forces.added_mass=constant"}));
+        c.immersed = std::make_unique<HullModel>(Config::load(
+            "", {"ship.hull=" + hull, "ship.stations=" + std::to_string(ns), "wave.type=none",
+                 "forces.added_mass=immersion"}));
         c.field = sea(nc);
         c.model->set_wave_field(c.field);
         c.constant->set_wave_field(c.field);
-        c.forces_imm = std::make_unique<DirectForces>(*c.model);
+        c.immersed->set_wave_field(c.field);
+        c.forces_imm = std::make_unique<DirectForces>(*c.immersed);
         c.forces_const = std::make_unique<DirectForces>(*c.constant);
-        c.rhs_imm = std::make_unique<ShipDynamics>(c.model->properties(), *c.forces_imm);
+        c.rhs_imm = std::make_unique<ShipDynamics>(c.immersed->properties(), *c.forces_imm);
         c.rhs_const = std::make_unique<ShipDynamics>(c.constant->properties(), *c.forces_const);
         c.pressure = std::make_unique<hull::PressureIntegrator>(c.model->hydrostatics().mesh());
         c.pressure_scalar = std::make_unique<hull::PressureIntegrator>(*c.pressure);
@@ -280,7 +287,8 @@ int main(int argc, char** argv) {
     }
     std::vector<int> quantities = {Case::kForce,      Case::kForceBatch,  Case::kFast,
                                    Case::kFastBatch,  Case::kScalar,      Case::kScalarBatch,
-                                   Case::kConstBatch, Case::kRhsBatch,    Case::kRhsConstBatch};
+                                   Case::kConstBatch, Case::kImmBatch,    Case::kRhsBatch,
+                                   Case::kRhsConstBatch};
     if (reference) {
       quantities.push_back(Case::kRef);
       quantities.push_back(Case::kRefBatch);
@@ -332,10 +340,11 @@ int main(int argc, char** argv) {
         j.key("integrate_scalar_search_us").value(median(c.us[Case::kScalar]));
         j.key("integrate_scalar_search_batch_us").value(median(c.us[Case::kScalarBatch]));
         j.key("force_constant_batch_us").value(median(c.us[Case::kConstBatch]));
+        j.key("force_immersion_batch_us").value(median(c.us[Case::kImmBatch]));
         j.key("rhs_batch_us").value(median(c.us[Case::kRhsBatch]));
         j.key("rhs_constant_batch_us").value(median(c.us[Case::kRhsConstBatch]));
         j.key("immersion_force_ratio")
-            .value(median(c.us[Case::kForceBatch]) / median(c.us[Case::kConstBatch]));
+            .value(median(c.us[Case::kImmBatch]) / median(c.us[Case::kConstBatch]));
         j.key("immersion_rhs_ratio")
             .value(median(c.us[Case::kRhsBatch]) / median(c.us[Case::kRhsConstBatch]));
         if (reference) {
@@ -368,7 +377,7 @@ int main(int argc, char** argv) {
       std::printf("%8s %6s %10s %10s %7s %10s %10s %7s\n", "sections", "comps", "force", "force/c",
                   "ratio", "rhs", "rhs/c", "ratio");
       for (const auto& c : cases) {
-        const double f = median(c.us[Case::kForceBatch]), fc = median(c.us[Case::kConstBatch]);
+        const double f = median(c.us[Case::kImmBatch]), fc = median(c.us[Case::kConstBatch]);
         const double r = median(c.us[Case::kRhsBatch]), rc = median(c.us[Case::kRhsConstBatch]);
         std::printf("%8d %6d %10.2f %10.2f %7.3f %10.2f %10.2f %7.3f\n", c.stations, c.components,
                     f, fc, f / fc, r, rc, r / rc);

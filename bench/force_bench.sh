@@ -38,7 +38,7 @@ done < "$tmp/cases"
 mass_rows=""
 while read -r c; do
   mass_rows+=$(awk -v s="$(num stations "$c")" -v n="$(num components "$c")" \
-    -v f="$(num force_batch_us "$c")" -v fc="$(num force_constant_batch_us "$c")" \
+    -v f="$(num force_immersion_batch_us "$c")" -v fc="$(num force_constant_batch_us "$c")" \
     -v r="$(num rhs_batch_us "$c")" -v rc="$(num rhs_constant_batch_us "$c")" \
     'BEGIN { printf "| %d | %d | %.2f | %.2f | %.3f | %.2f | %.2f | %.3f |", s, n, fc, f, f / fc, rc, r, r / rc }')$'\n'
 done < "$tmp/cases"
@@ -100,7 +100,7 @@ mkdir -p "$(dirname "$out")"
   echo
   echo "## Added mass at the instantaneous immersion against the constant matrix"
   echo
-  echo "\`forces.added_mass = immersion\` (the default: per-section tables, two wave elevations per section"
+  echo "\`forces.added_mass = immersion\` (opt-in, the default being \`constant\`; per-section tables, two wave elevations per section"
   echo "for the local draft and its rate, the Lagrange rate terms) against \`constant\` on the same batch;"
   echo "rhs is \`ShipDynamics::rhs\` (the forces, and with immersion a 6×6 Cholesky of M_RB + A(q) per state)."
   echo
