@@ -1,7 +1,14 @@
 #include "shipsim/immersed_added_mass.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_map>
 
 #include <Eigen/Geometry>
 
@@ -35,10 +42,9 @@ double station_weight(const std::vector<Section>& secs, std::size_t j) {
   return w;
 }
 
-// Heave wave damping of the section floating level at `level` (Frank close-fit, as
-// strip_wave_damping), 0 if it has no beam or draft there.
-double section_b33(const Section& s, double level, double lpp, double omega) {
-  const std::vector<Offset> half = immersed_half_contour(s, level);
+// Heave wave damping of the immersed half contour `half` (Frank close-fit, as
+// strip_wave_damping), 0 if it has no beam or draft.
+double contour_b33(const std::vector<Offset>& half, double lpp, double omega) {
   double ymax = 0, depth = 0;
   for (const auto& o : half) {
     ymax = std::max(ymax, o.y);
@@ -48,6 +54,89 @@ double section_b33(const Section& s, double level, double lpp, double omega) {
   return section_radiation(half, omega, FreeSurface::kWaves, false, 16, true, kRho,
                            wave::kGravity)
       .b33;
+}
+
+// The damping solves of this process, by their exact inputs (the contour's bytes, omega, Lpp): a
+// campaign builds the same ship for every case, in every thread, and each solve is a pure function
+// of its inputs, so a repeated table is taken from here bit for bit. Bounded: cleared when full
+// (a campaign over loadings makes new contours per case).
+class DampingMemo {
+ public:
+  static std::string key(const std::vector<Offset>& half, double lpp, double omega) {
+    std::string k(sizeof(double) * (2 + 2 * half.size()), '\0');
+    char* o = k.data();
+    const auto put = [&o](double v) {
+      std::memcpy(o, &v, sizeof v);
+      o += sizeof v;
+    };
+    put(lpp);
+    put(omega);
+    for (const auto& q : half) {
+      put(q.y);
+      put(q.z);
+    }
+    return k;
+  }
+  bool find(const std::string& k, double& b33) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = map_.find(k);
+    if (it == map_.end()) return false;
+    b33 = it->second;
+    return true;
+  }
+  void put(std::string k, double b33) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (map_.size() >= kMaxEntries) map_.clear();
+    map_.emplace(std::move(k), b33);
+  }
+
+ private:
+  static constexpr std::size_t kMaxEntries = 100000;  // ~40 MB of keys at 16 panels
+  std::mutex mutex_;
+  std::unordered_map<std::string, double> map_;
+};
+
+DampingMemo& damping_memo() {
+  static DampingMemo memo;
+  return memo;
+}
+
+// One damping node to solve: the section's contour at a level, at one frequency.
+struct DampingJob {
+  const Section* section = nullptr;
+  double level = 0, omega = 0;
+  double b33 = 0;
+};
+
+// Solves the jobs, each independently (the result does not depend on the number of threads or
+// their order): on all cores, as the start-up of a network run waits for them (~2 ms a solve,
+// 400-500 solves on the A-2), and through the process's memo.
+void solve_damping_jobs(std::vector<DampingJob>& jobs, double lpp) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      try {
+        DampingJob& j = jobs[i];
+        const std::vector<Offset> half = immersed_half_contour(*j.section, j.level);
+        std::string k = DampingMemo::key(half, lpp, j.omega);
+        if (damping_memo().find(k, j.b33)) continue;
+        j.b33 = contour_b33(half, lpp, j.omega);
+        damping_memo().put(std::move(k), j.b33);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = std::min<std::size_t>({cores, 8, (jobs.size() + 15) / 16});
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 // C1 fade over [0, blend]: 3 x^2 - 2 x^3 and its derivative per m.
@@ -131,6 +220,7 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
   if (d_ref <= 0) return;
   static const wave::WaveField calm;
   const Eigen::Matrix3d R_eq = body_to_earth(equilibrium.phi, equilibrium.theta, equilibrium.psi);
+  std::vector<DampingJob> jobs;
   for (std::size_t j = 0; j < secs.size(); ++j) {
     const Section& sec = secs[j];
     const double keel = sec.points.front().z;
@@ -163,19 +253,29 @@ ImmersedAddedMass::ImmersedAddedMass(const HullGeometry& g, double draft,
     // Damping nodes reach as far past the top as the added mass's (two spacings, for the
     // interpolation's slopes there).
     const int nb = static_cast<int>(std::ceil(t.top / (kDampingNodeStride * t.step))) + 2;
+    // (Solved below, all sections together; the keel node has no damping.)
     for (int kb = 0; has_damping_ && kb < nb; ++kb) {
       const int k = kb * kDampingNodeStride;
       const double level = (k == kNodesToDraft && t.d0 > 0) ? draft : keel + k * t.step;
-      const double bh = k == 0 ? 0.0 : section_b33(sec, level, g.lpp, omega_heave);
-      t.b33h.push_back(bh);
-      t.b33p.push_back(k == 0 || omega_pitch == omega_heave
-                           ? bh
-                           : section_b33(sec, level, g.lpp, omega_pitch));
+      t.b33h.push_back(0.0);
+      t.b33p.push_back(0.0);
+      if (k == 0) continue;
+      jobs.push_back({&sec, level, omega_heave, 0.0});
+      if (omega_pitch != omega_heave) jobs.push_back({&sec, level, omega_pitch, 0.0});
     }
     // Wet at equilibrium: d = d0 + (depth - depth at equilibrium); dry: d = depth.
     sections_.push_back(t);
     Table& added = sections_.back();
     if (t.d0 > 0) added.depth_eq = depth_along_vertical(added, calm, 0.0, equilibrium, R_eq);
+  }
+  solve_damping_jobs(jobs, g.lpp);
+  // Back into the tables, in the order the jobs were made.
+  std::size_t next_job = 0;
+  for (auto& t : sections_) {
+    for (std::size_t kb = 1; kb < t.b33h.size(); ++kb) {
+      t.b33h[kb] = jobs[next_job++].b33;
+      t.b33p[kb] = omega_pitch != omega_heave ? jobs[next_job++].b33 : t.b33h[kb];
+    }
   }
   surge_ = 0.05 * mass;
 }
