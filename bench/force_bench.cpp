@@ -6,7 +6,7 @@
 // Jacobian request). Times are the thread's CPU time; every figure is the median over --repeats repetitions,
 // and repetitions run the cases in turn, so a busy machine slows every case alike and the ratios
 // stay meaningful. The added mass at the instantaneous immersion (forces.added_mass = immersion,
-// opt-in) is timed against the constant matrix (forces.added_mass = constant) on the same
+// the default) is timed against the constant matrix (forces.added_mass = constant) on the same
 // batch, for the force alone and for the whole right-hand side (ShipDynamics::rhs: forces, the
 // 6x6 factorisation of M_RB + A(q) and the solve).
 #include <algorithm>

@@ -100,7 +100,7 @@ mkdir -p "$(dirname "$out")"
   echo
   echo "## Added mass at the instantaneous immersion against the constant matrix"
   echo
-  echo "\`forces.added_mass = immersion\` (opt-in, the default being \`constant\`; per-section tables, two wave elevations per section"
+  echo "\`forces.added_mass = immersion\` (the default; per-section tables, two wave elevations per section"
   echo "for the local draft and its rate, the Lagrange rate terms) against \`constant\` on the same batch;"
   echo "rhs is \`ShipDynamics::rhs\` (the forces, and with immersion a 6×6 Cholesky of M_RB + A(q) per state)."
   echo

@@ -320,11 +320,11 @@ std::vector<KeySpec> build_schema() {
        "lagged-rhs (the paper's eq. 17 read literally, a reproduction option: coupled "
        "accelerations from the previous evaluation)",
        one_of({"mass-matrix", "lagged-rhs"})},
-      {"forces.added_mass", "constant",
-       "added mass and strip wave damping: constant (strip theory at the loading draft) or "
-       "immersion (each section's Lewis added mass and heave damping at its instantaneous draft "
-       "below the local wave surface, Lagrange's form for the time-varying mass matrix; not yet "
-       "the default: docs/CONVENTIONS.md, 'Added mass at the instantaneous immersion')",
+      {"forces.added_mass", "immersion",
+       "added mass and strip wave damping: immersion (each section's Lewis added mass and heave "
+       "damping at its instantaneous draft below the local wave surface, Lagrange's form for the "
+       "time-varying mass matrix: docs/CONVENTIONS.md, 'Added mass at the instantaneous "
+       "immersion') or constant (strip theory at the loading draft, the paper's model)",
        one_of({"immersion", "constant"})},
       {"forces.added_mass_blend_m", "0.25",
        "forces.added_mass = immersion: depth over which a section's added mass and damping fade "

@@ -75,7 +75,7 @@ fi
 check "the plan has failures and survivals" \
   grep -q '"failures":[1-9]' "$TMP/one/campaign.json"
 check "polar plots and probability vs Hs" \
-  [ -s "$TMP/one/plots/polar_wave.hs_m_3.png" -a -s "$TMP/one/plots/probability_vs_hs.png" ]
+  [ -s "$TMP/one/plots/polar_wave.hs_m_3.5.png" -a -s "$TMP/one/plots/probability_vs_hs.png" ]
 
 # 3. Interrupted, then resumed: stop after 5 cases, a torn row, a SIGKILL mid-campaign, rerun.
 "$CAMPAIGN" --plan "$PLAN" --out "$TMP/resume" --threads 1 --max-cases 5 --quiet > /dev/null 2>&1
@@ -151,10 +151,11 @@ if [ ${#MPIRUN[@]} -gt 0 ]; then
 fi
 
 # 7. failure = broaching (refused before the run summary had mechanism flags; now a feature): on
-# scenarios/capsize.ini, 7 m/s surf-rides from 10.0 s and broaches at 39.4 s; 3 m/s capsizes at
-# 19.3 s without broaching. 42 s each, 0.2 s of CPU. Each row's verdict and flag times are those
-# of shipsim-log summary --json on the case's own log (the same analysis on the same states).
-printf '[campaign]\nscenario = %s\nseeds = 1\nexposure_s = 42\nfailure = broaching\n[axes]\ninitial.speed_mps = 7, 3\n' \
+# scenarios/capsize.ini (H 2.3 m, H/lambda 1/15) surf-rides from 10.1 s and broaches at 45.5 s;
+# in waves of 3.45 m (1/10) it capsizes at 34.2 s without broaching. 50 s each, 0.3 s of CPU.
+# Each row's verdict and flag times are those of shipsim-log summary --json on the case's own log
+# (the same analysis on the same states).
+printf '[campaign]\nscenario = %s\nseeds = 1\nexposure_s = 50\nfailure = broaching\n[axes]\nwave.height_m = 2.3, 3.45\n' \
   "$ROOT/scenarios/capsize.ini" > "$TMP/broach.ini"
 "$CAMPAIGN" --plan "$TMP/broach.ini" --out "$TMP/broach" --threads 1 --no-plots --quiet > "$TMP/broach.out" 2>&1
 check "broaching plan: exit 0 ($(tail -1 "$TMP/broach.out"))" [ $? = 0 ]
@@ -173,11 +174,12 @@ import json, sys
 m = json.load(open(sys.argv[1]))["mechanism"]
 f = sys.argv[2].split(",")
 t = lambda s: None if s == "" else float(s)
-want_broach = sys.argv[3] == "0"  # 7 m/s broaches at 39.4 s; 3 m/s capsizes without broaching
+want_broach = sys.argv[3] == "0"  # 2.3 m broaches at 45.5 s; 3.45 m capsizes without broaching
 ok = (m["broaching"] == want_broach and (f[5] == "1") == m["broaching"]
       and t(f[6]) == m["broaching_time_s"] and t(f[9]) == m["broaching_time_s"]
       and t(f[8]) == m["surf_riding_time_s"] and (f[7] == "1") == m["capsize"]
-      and (not want_broach or abs(m["broaching_time_s"] - 39.4) < 0.051))
+      and (not want_broach or abs(m["broaching_time_s"] - 45.5) < 0.051)
+      and (want_broach or m["capsize"]))
 if not ok: print("mechanism", m, "row", f, file=sys.stderr)
 sys.exit(0 if ok else 1)
 PY

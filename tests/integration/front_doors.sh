@@ -168,8 +168,9 @@ for f in ship track; do
   check "plot: $f.png is a PNG" bash -c "[ \"\$(head -c 8 '$TMP/cap/plots/$f.png' | od -An -tx1 | tr -d ' ')\" = 89504e470d0a1a0a ]"
 done
 cap_h=$(printf '%g' "$(sed -n 's/^height_m *= *\([0-9.]*\).*/\1/p' "$S/capsize.ini")")
-check "plot titles: sea state, speed, heading (H $cap_h m)" \
-  grep -q "title 'capsize, rk4 (inproc): regular H $cap_h m lambda 34.5 m, waves at 10 deg relative, 7 m/s, heading 0 deg'" "$TMP/cap/plots/plots.gp"
+cap_rel=$(printf '%g' "$(sed -n 's/^relative_heading_deg *= *\([0-9.]*\).*/\1/p' "$S/capsize.ini")")
+check "plot titles: sea state, speed, heading (H $cap_h m, $cap_rel deg)" \
+  grep -q "title 'capsize, rk4 (inproc): regular H $cap_h m lambda 34.5 m, waves at $cap_rel deg relative, 7 m/s, heading 0 deg'" "$TMP/cap/plots/plots.gp"
 check "plots: wave elevation, surge speed, track" bash -c "grep -q \"'wave_elevation_m' with lines\" '$TMP/cap/plots/plots.gp' &&
   grep -q \"'u_mps' with lines\" '$TMP/cap/plots/plots.gp' && grep -q \"'y_m':'x_m' with lines\" '$TMP/cap/plots/plots.gp'"
 cap_t=$(jq -r '.capsize_time_s' "$TMP/cap/summary.json")

@@ -14,6 +14,7 @@ for _ in $(seq 1 100); do
   [ -n "$hull" ] && grep -q "started" "$TMP/stdout" 2>/dev/null && break
   sleep 0.1
 done
+check "the run got under way" wait_until_running "$TMP/run/run.lcmlog"
 sleep 1.0  # well into the run
 check "the hull process was found" [ -n "$hull" ]
 signal_and_wait KILL "$hull" "$launcher"
@@ -45,6 +46,7 @@ cp "$TMP/long.ini" "$TMP/hung.ini"
   --out "$TMP/hung" > "$TMP/hung.out" 2> "$TMP/hung.err" &
 launcher=$!
 hull=$(find_node shipsim-hull "$TMP/hung.ini" "$TMP/hung.out")
+check "hung: the run got under way" wait_until_running "$TMP/hung/run.lcmlog"
 sleep 1.0
 check "hung: the hull process was found" [ -n "$hull" ]
 signal_and_wait STOP "$hull" "$launcher"
@@ -65,6 +67,7 @@ cp "$TMP/long.ini" "$TMP/wave.ini"
   > "$TMP/wave.out" 2> "$TMP/wave.err" &
 launcher=$!
 wave=$(find_node shipsim-wave "$TMP/wave.ini" "$TMP/wave.out")
+check "wave: the run got under way (the hull has the sea)" wait_until_running "$TMP/wave/run.lcmlog"
 sleep 1.0
 check "wave: the wave process was found" [ -n "$wave" ]
 kill -KILL $wave

@@ -41,6 +41,16 @@ signal_and_wait() {
   t1=$(date +%s.%N)
   elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
 }
+# wait_until_running LOG: waits (up to 30 s) until the recorder has written the integrator's first
+# SHIPSIM_STATE to LOG: every node has started (the hull's tables are built, the sea is in) and the
+# run is stepping. "started" from the launcher only means the processes were spawned.
+wait_until_running() {
+  for _ in $(seq 1 300); do
+    grep -qa SHIPSIM_STATE "$1" 2>/dev/null && return 0
+    sleep 0.1
+  done
+  return 1
+}
 holds() {  # holds JQ-CONDITION FILE: the JSON file satisfies the condition
   jq -e "$1" "$2" > /dev/null
 }

@@ -6,9 +6,9 @@
 LOG="$BIN/shipsim-log"
 "$BIN/shipsim-run" --config "$ROOT/scenarios/zigzag.ini" --out "$TMP/zz" > /dev/null
 "$LOG" summary "$TMP/zz/run.lcmlog" > "$TMP/zz.txt"
-# 4.05 and 5.14 deg: ZigZagShip.Imo10And20ManoeuvresInProcess measures the same first two.
+# 4.14 and 5.11 deg: ZigZagShip.Imo10And20ManoeuvresInProcess measures the same first two.
 check "zig-zag 10/10: overshoots and the IMO limits ($(grep zig-zag "$TMP/zz.txt"))" \
-  grep -q '^zig-zag     10/10, L/V 11.5 s: first overshoot 4.05 deg .*(IMO limit 10.8), second 5.14 deg .*(IMO limit 26.1)' "$TMP/zz.txt"
+  grep -q '^zig-zag     10/10, L/V 11.5 s: first overshoot 4.14 deg .*(IMO limit 10.8), second 5.11 deg .*(IMO limit 26.1)' "$TMP/zz.txt"
 "$BIN/shipsim-run" --config "$ROOT/scenarios/turning_circle.ini" --out "$TMP/tc" > /dev/null
 "$LOG" summary "$TMP/tc/run.lcmlog" --json > "$TMP/tc.json"
 check "turning circle: advance and tactical diameter in the JSON" \

@@ -317,16 +317,18 @@ TEST(ZigZagShip, Imo10And20ManoeuvresInProcess) {
   EXPECT_NEAR(b.max_rudder_deg, 20.0, 1e-6);
   // The larger manoeuvre overshoots more, in degrees.
   EXPECT_GT(b.overshoots_deg[0], a.overshoots_deg[0]);
-  // The measured overshoots (with the propeller, the hull's roll moment and the orbital velocity
-  // at the rudder of issue 12): 10/10 first 4.05 deg, then 5.08-5.14; 20/20 first 10.16, then
-  // 11.06-11.32 (before them: 4.06, 5.24-5.28; 10.10, 10.69-11.14). Their spread, measured by changing what should not matter: half the step
+  // The measured overshoots (with the propeller, the hull's roll moment, the orbital velocity at
+  // the rudder and the added mass at the instantaneous immersion of issue 12): 10/10 first
+  // 4.14 deg, then 5.11-5.20; 20/20 first 10.29, then 11.05-11.40 (with the constant added mass:
+  // 4.05, 5.08-5.14; 10.16, 11.06-11.32; before issue 12: 4.06, 5.24-5.28; 10.10, 10.69-11.14).
+  // Their spread, measured by changing what should not matter: half the step
   // (h = 0.025 s) or higham-hall instead of rk4 change nothing in the third decimal, a finer mesh
   // (61 stations) 0.005 deg, except the last 10/10 overshoot, cut by t_end (0.09 deg); the bounds
   // sit about 0.1 deg outside (0.2 deg for the last ones).
-  EXPECT_NEAR(a.overshoots_deg[0], 4.05, 0.1);
-  for (std::size_t i = 1; i < a.overshoots_deg.size(); ++i) EXPECT_NEAR(a.overshoots_deg[i], 5.11, 0.2) << i;
-  EXPECT_NEAR(b.overshoots_deg[0], 10.16, 0.1);
-  for (std::size_t i = 1; i < b.overshoots_deg.size(); ++i) EXPECT_NEAR(b.overshoots_deg[i], 11.19, 0.4) << i;
+  EXPECT_NEAR(a.overshoots_deg[0], 4.14, 0.1);
+  for (std::size_t i = 1; i < a.overshoots_deg.size(); ++i) EXPECT_NEAR(a.overshoots_deg[i], 5.16, 0.2) << i;
+  EXPECT_NEAR(b.overshoots_deg[0], 10.29, 0.1);
+  for (std::size_t i = 1; i < b.overshoots_deg.size(); ++i) EXPECT_NEAR(b.overshoots_deg[i], 11.22, 0.4) << i;
   // IMO MSC.137(76), 5.4.2: 10/10 first overshoot at most 5 + (L/V)/2 deg for 10 s <= L/V < 30 s
   // (L/V = 34.5 m / 3 m/s = 11.5 s: 10.75 deg), the second at most 17.5 + 0.75 L/V (26.125 deg); 20/20 first at
   // most 25 deg. This ship meets them with a margin.

@@ -182,13 +182,13 @@ TEST(CampaignPlan, BadPlansNameTheFileTheKeyAndWhatIsAllowed) {
 // failure = broaching / surf_riding (refused before the run summary had these flags; now a
 // feature): a case's verdict and time are those of shipsim-log summary on the case's own log,
 // the same analysis (logger/manoeuvres.cpp) on the same states. scenarios/capsize.ini surf-rides
-// from 10.0 s and broaches at 39.4 s; 42 s of it take 0.2 s.
+// from 10.1 s and broaches at 45.5 s; 50 s of it take 0.3 s.
 TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
   const fs::path d = temp_dir("mechanism");
   for (const std::string failure : {"broaching", "surf_riding"}) {
     const fs::path p = d / "plan.ini";
     std::ofstream(p) << "[campaign]\nscenario = " << SHIPSIM_SOURCE_DIR << "/scenarios/capsize.ini\n"
-                     << "seeds = 1\nexposure_s = 42\nfailure = " << failure << "\n";
+                     << "seeds = 1\nexposure_s = 50\nfailure = " << failure << "\n";
     const Plan plan = Plan::load(p);
     EXPECT_EQ(plan.failure.kind, failure == "broaching" ? Failure::kBroaching : Failure::kSurfRiding);
     const fs::path log_dir = d / failure;
@@ -196,16 +196,16 @@ TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
     ASSERT_FALSE(r.error) << r.message;
     const logs::Summary s = logs::summarize((log_dir / "run.lcmlog").string());
     const auto& flag = failure == "broaching" ? s.manoeuvres.broaching_t : s.manoeuvres.surf_riding_t;
-    ASSERT_TRUE(flag);  // the scenario does both within 42 s
+    ASSERT_TRUE(flag);  // the scenario does both within 50 s
     EXPECT_TRUE(r.failed);
     EXPECT_EQ(r.failure_time_s, *flag);  // bit for bit
     EXPECT_EQ(r.exposure_s, *flag);      // time at risk ends at the failure
     ASSERT_TRUE(s.manoeuvres.surf_riding_t && s.manoeuvres.broaching_t);
     EXPECT_EQ(r.surf_riding_time_s, *s.manoeuvres.surf_riding_t);
     EXPECT_EQ(r.broaching_time_s, *s.manoeuvres.broaching_t);
-    EXPECT_NEAR(r.broaching_time_s, 39.4, 0.051);  // scenarios/capsize.ini's header
-    EXPECT_NEAR(r.surf_riding_time_s, 10.0, 0.051);
-    EXPECT_FALSE(r.capsized);  // capsizes at 43.8 s, after the exposure
+    EXPECT_NEAR(r.broaching_time_s, 45.5, 0.051);  // scenarios/capsize.ini's header
+    EXPECT_NEAR(r.surf_riding_time_s, 10.1, 0.051);
+    EXPECT_FALSE(r.capsized);  // capsizes at 54.0 s, after the exposure
   }
   fs::remove_all(d);
 }

@@ -236,9 +236,10 @@ TEST(WaterOnDeck, AHighEnoughBulwarkShipsNoWater) {
     return v;
   };
   const std::string scenario = kSource + "/scenarios/capsize.ini";
-  const double shipped = max_water(run(Config::load(scenario, {"integrator.t_end=30"})));
+  // To 50 s: the scenario ships its water in the broach (from 45.5 s), before it capsizes at 54 s.
+  const double shipped = max_water(run(Config::load(scenario, {"integrator.t_end=50"})));
   const double none =
-      max_water(run(Config::load(scenario, {"integrator.t_end=30", "ship.hull=" + path})));
-  EXPECT_GT(shipped, 1.0);  // m^3: the 1 m bulwark's crest is under water on the crests
+      max_water(run(Config::load(scenario, {"integrator.t_end=50", "ship.hull=" + path})));
+  EXPECT_GT(shipped, 1.0);  // m^3: the 1 m bulwark's crest goes under as the ship heels
   EXPECT_EQ(none, 0.0);
 }
