@@ -1,10 +1,18 @@
 #include "shipsim/immersed_added_mass.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -17,6 +25,7 @@
 
 namespace shipsim::hull {
 namespace {
+namespace fs = std::filesystem;
 constexpr double kRho = wave::kWaterDensity;
 // Nodes between the keel and the loading draft: a power of two, so the loading draft is a node
 // exactly (d0 / (d0 / 8) == 8) and A at equilibrium is the constant A to round-off.
@@ -84,10 +93,10 @@ class DampingMemo {
     b33 = it->second;
     return true;
   }
-  void put(std::string k, double b33) {
+  void put(const std::string& k, double b33) {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (map_.size() >= kMaxEntries) map_.clear();
-    map_.emplace(std::move(k), b33);
+    map_.emplace(k, b33);
   }
 
  private:
@@ -108,22 +117,119 @@ struct DampingJob {
   double b33 = 0;
 };
 
+// The disk cache of damping tables: $SHIPSIM_CACHE_DIR (set but empty: none), else
+// $XDG_CACHE_HOME/shipsim, else $HOME/.cache/shipsim.
+fs::path damping_cache_dir() {
+  if (const char* d = std::getenv("SHIPSIM_CACHE_DIR")) return *d ? fs::path(d) : fs::path();
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "shipsim";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "shipsim";
+  return {};
+}
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+constexpr char kCacheMagic[8] = {'S', 'H', 'D', 'A', 'M', 'P', '0', '1'};
+
+// The table file of exactly these inputs (every job's key, in order): its values, if the file holds
+// the same keys and its values their checksum. A file another build of the solver wrote would hold
+// other numbers, so the caller checks one of them against a fresh solve before using any.
+bool read_damping_cache(const fs::path& file, const std::string& keys, std::vector<double>& b33) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[8];
+  std::uint64_t nkeys = 0, n = 0;
+  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kCacheMagic, sizeof magic) != 0) return false;
+  if (!in.read(reinterpret_cast<char*>(&nkeys), sizeof nkeys) || nkeys != keys.size()) return false;
+  std::string stored(keys.size(), '\0');
+  if (!in.read(stored.data(), static_cast<std::streamsize>(stored.size())) || stored != keys) return false;
+  if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n != b33.size()) return false;
+  std::string values(n * sizeof(double), '\0');
+  std::uint64_t sum = 0;
+  if (!in.read(values.data(), static_cast<std::streamsize>(values.size()))) return false;
+  if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum) || sum != fnv1a(values)) return false;
+  if (in.peek() != std::char_traits<char>::eof()) return false;
+  std::memcpy(b33.data(), values.data(), values.size());
+  return true;
+}
+
+// Written whole to a temporary name and renamed: a reader sees the old file, the new one or none.
+// A cache that cannot be written is not an error (the tables were solved).
+void write_damping_cache(const fs::path& file, const std::string& keys, const std::vector<double>& b33) {
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  if (ec) return;
+  const fs::path tmp = file.string() + "." + std::to_string(::getpid()) + "." +
+                       std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    const std::uint64_t nkeys = keys.size(), n = b33.size();
+    out.write(kCacheMagic, sizeof kCacheMagic);
+    out.write(reinterpret_cast<const char*>(&nkeys), sizeof nkeys);
+    out.write(keys.data(), static_cast<std::streamsize>(keys.size()));
+    const std::string values(reinterpret_cast<const char*>(b33.data()), n * sizeof(double));
+    const std::uint64_t sum = fnv1a(values);  // a damaged file is not read
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    out.write(values.data(), static_cast<std::streamsize>(values.size()));
+    out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+    if (!out.flush()) {
+      out.close();
+      fs::remove(tmp, ec);
+      return;
+    }
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) fs::remove(tmp, ec);
+}
+
 // Solves the jobs, each independently (the result does not depend on the number of threads or
 // their order): on all cores, as the start-up of a network run waits for them (~2 ms a solve,
-// 400-500 solves on the A-2), and through the process's memo.
+// several hundred on the A-2), through the process's memo, and through the disk cache: a file
+// named by a hash of all the jobs' exact inputs, holding those inputs and the results, used only
+// when the inputs match and one of its values (the middle job's) equals a fresh solve to the bit.
+// Each process of a run and each run of a ship thus reuse the same numbers, bit for bit.
 void solve_damping_jobs(std::vector<DampingJob>& jobs, double lpp) {
+  std::vector<std::vector<Offset>> halves(jobs.size());
+  std::vector<std::string> keys(jobs.size());
+  std::string all_keys;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    halves[i] = immersed_half_contour(*jobs[i].section, jobs[i].level);
+    keys[i] = DampingMemo::key(halves[i], lpp, jobs[i].omega);
+    const std::uint64_t len = keys[i].size();
+    all_keys.append(reinterpret_cast<const char*>(&len), sizeof len);
+    all_keys += keys[i];
+  }
+  const fs::path dir = jobs.empty() ? fs::path() : damping_cache_dir();
+  fs::path file;
+  if (!dir.empty()) {
+    char name[64];
+    std::snprintf(name, sizeof name, "immersion-damping-%016llx.bin",
+                  static_cast<unsigned long long>(fnv1a(all_keys)));
+    file = dir / name;
+    std::vector<double> cached(jobs.size());
+    if (read_damping_cache(file, all_keys, cached)) {
+      const std::size_t probe = jobs.size() / 2;
+      const double fresh = contour_b33(halves[probe], lpp, jobs[probe].omega);
+      if (std::memcmp(&fresh, &cached[probe], sizeof fresh) == 0) {
+        for (std::size_t i = 0; i < jobs.size(); ++i) jobs[i].b33 = cached[i];
+        return;
+      }
+    }
+  }
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       try {
-        DampingJob& j = jobs[i];
-        const std::vector<Offset> half = immersed_half_contour(*j.section, j.level);
-        std::string k = DampingMemo::key(half, lpp, j.omega);
-        if (damping_memo().find(k, j.b33)) continue;
-        j.b33 = contour_b33(half, lpp, j.omega);
-        damping_memo().put(std::move(k), j.b33);
+        if (damping_memo().find(keys[i], jobs[i].b33)) continue;
+        jobs[i].b33 = contour_b33(halves[i], lpp, jobs[i].omega);
+        damping_memo().put(keys[i], jobs[i].b33);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -137,6 +243,11 @@ void solve_damping_jobs(std::vector<DampingJob>& jobs, double lpp) {
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (!file.empty()) {
+    std::vector<double> b33(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) b33[i] = jobs[i].b33;
+    write_damping_cache(file, all_keys, b33);
+  }
 }
 
 // C1 fade over [0, blend]: 3 x^2 - 2 x^3 and its derivative per m.

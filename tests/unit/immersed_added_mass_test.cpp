@@ -3,12 +3,17 @@
 // equilibrium is the constant strip-theory A, M_RB + A(q) stays symmetric positive definite, the
 // energy balance holds with the Lagrange rate terms, and an evaluation does not touch the heap.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -391,4 +396,54 @@ TEST(ImmersedAddedMass, EvaluationDoesNotAllocate) {
   const long before = shipsim::testing::allocation_count();
   for (int k = 0; k < 20; ++k) dyn.rhs(4, t, Y, F);
   EXPECT_EQ(shipsim::testing::allocation_count() - before, 0);
+}
+
+// The damping tables' disk cache ($SHIPSIM_CACHE_DIR; hull_forces/immersed_added_mass.cpp): a
+// model built from the file has the solved model's A(q), forces and damping to the bit, and a
+// damaged file is refused (its checksum), solved again and written back whole.
+TEST(ImmersedAddedMass, DiskCacheGivesTheSolvedTablesBitForBitAndRefusesADamagedFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("shipsim-damping-cache-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const Config c = Config::load(kDefault, {"wave.type=none", "forces.added_mass=immersion"});
+  auto sample = [&c] {  // forces and A(q) at a few poses, as raw bytes
+    HullModel m(c);
+    m.set_wave_field(wave::from_config(c));
+    std::string bytes;
+    for (int k = 0; k < 5; ++k) {
+      StateVector y = at_rest(m);
+      y(idx::z) += 0.25 * (k - 2);
+      y(idx::phi) = 0.1 * k;
+      y(idx::w) = 0.4;
+      y(idx::q) = 0.05;
+      const Vector6 f = m.force(0.0, y);
+      const Matrix6 a = m.added_mass();
+      bytes.append(reinterpret_cast<const char*>(f.data()), sizeof(double) * 6);
+      bytes.append(reinterpret_cast<const char*>(a.data()), sizeof(double) * 36);
+    }
+    return bytes;
+  };
+  ::setenv("SHIPSIM_CACHE_DIR", "", 1);  // no disk cache: solved
+  const std::string solved = sample();
+  ASSERT_FALSE(fs::exists(dir));
+  ::setenv("SHIPSIM_CACHE_DIR", dir.c_str(), 1);
+  EXPECT_EQ(sample(), solved);  // writes the file
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path());
+  ASSERT_EQ(files.size(), 1u);  // one table file, no temporary left
+  EXPECT_EQ(files[0].extension(), ".bin");
+  const auto read_all = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string whole = read_all(files[0]);
+  EXPECT_EQ(sample(), solved);  // read from the file
+  // One bit of one value flipped, away from the value checked against a fresh solve.
+  std::string damaged = whole;
+  damaged[damaged.size() - 8 - 8 * 3] ^= 0x01;
+  std::ofstream(files[0], std::ios::binary | std::ios::trunc) << damaged;
+  EXPECT_EQ(sample(), solved);
+  EXPECT_EQ(read_all(files[0]), whole);  // refused and written back
+  ::unsetenv("SHIPSIM_CACHE_DIR");
+  fs::remove_all(dir);
 }
