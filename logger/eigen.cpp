@@ -139,16 +139,25 @@ EigenCase::EigenCase(const std::string& log) : log_(log) {
 
 EigenCase::~EigenCase() = default;
 
-StateVector EigenCase::weights() const {
-  const Matrix6 M = props_.rigid_body_mass() + props_.added_mass;
+StateVector EigenCase::weights(size_t k) {
+  // The mass matrix at this state: with forces.added_mass = immersion A(q) follows the state (a
+  // section out of the water adds no mass to its DOFs); otherwise it is the constant A.
+  model_->force(t_[k], states_[k]);
+  const Matrix6 M = props_.rigid_body_mass() + model_->added_mass();
   StateVector w;
   for (int i = 0; i < 6; ++i) w(idx::eta + i) = w(idx::nu + i) = M(i, i);
   // The servo angle has no mass; it weighs like the heaviest DOF, so that the servo mode (whose
   // eigenvector is the rudder angle plus the ship's response to it) is told by its rudder part.
   // Every other mode has a zero rudder component (the servo row of the Jacobian is diagonal).
   w(idx::delta) = M.diagonal().maxCoeff();
-  // The water on deck likewise (its mode is the drain through the freeing ports).
-  w(idx::deck_water) = M.diagonal().maxCoeff();
+  // The water on deck weighs as the sinkage that volume would cause, dV / A_wp, with the heave
+  // weight (A_wp ~ displacement / draft, within the waterplane coefficient over the block
+  // coefficient): a ship mode that moves water on and off the deck keeps its DOF's name, and the
+  // drain through the freeing ports, all volume, is still the deck-water mode. (Weighed like the
+  // heaviest DOF, as before, 1 m^3 counted like 1 m of heave, and every mode with water aboard
+  // was named deck-water.)
+  const double awp = props_.draft > 0 ? props_.displacement / props_.draft : 1.0;
+  w(idx::deck_water) = M(2, 2) / (awp * awp);
   return w;
 }
 
@@ -241,7 +250,7 @@ int cmd_eigen(const std::string& log, const EigenOptions& o) {
     }
   }
   std::vector<Spectrum> out;
-  for (size_t k : picks) out.push_back(spectrum_of(c.jacobian(k, o.fd_step), c.times()[k], c.weights()));
+  for (size_t k : picks) out.push_back(spectrum_of(c.jacobian(k, o.fd_step), c.times()[k], c.weights(k)));
 
   const double bound = c.stability_bound();
   if (o.json) {

@@ -47,7 +47,7 @@ class EigenCase {
   double h() const { return h_; }
   bool fixed() const { return fixed_; }
   double stability_bound() const;  // R / h of an explicit method, 0 if none
-  StateVector weights() const;      // the DOF shares' energy weights
+  StateVector weights(size_t k);    // the DOF shares' energy weights at state k (M_RB + A(q_k))
   double roll_natural_frequency() const;  // hydrostatic, small angles [rad/s]
   double rudder_time_constant() const { return props_.rudder_time_constant; }
 
