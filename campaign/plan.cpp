@@ -14,14 +14,6 @@ namespace shipsim::campaign {
 
 namespace fs = std::filesystem;
 
-std::uint64_t fnv1a64(const std::string& s, std::uint64_t h) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 namespace {
 
 std::string trim(const std::string& s) {

@@ -20,6 +20,7 @@
 
 #include <Eigen/Geometry>
 
+#include "shipsim/fnv1a.hpp"
 #include "shipsim/radiation_2d.hpp"
 #include "shipsim/strip_theory.hpp"
 
@@ -126,15 +127,6 @@ fs::path damping_cache_dir() {
   return {};
 }
 
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 constexpr char kCacheMagic[8] = {'S', 'H', 'D', 'A', 'M', 'P', '0', '1'};
 
 // The table file of exactly these inputs (every job's key, in order): its values, if the file holds
@@ -152,7 +144,7 @@ bool read_damping_cache(const fs::path& file, const std::string& keys, std::vect
   std::string values(n * sizeof(double), '\0');
   std::uint64_t sum = 0;
   if (!in.read(values.data(), static_cast<std::streamsize>(values.size()))) return false;
-  if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum) || sum != fnv1a(values)) return false;
+  if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum) || sum != fnv1a64(values)) return false;
   if (in.peek() != std::char_traits<char>::eof()) return false;
   std::memcpy(b33.data(), values.data(), values.size());
   return true;
@@ -173,7 +165,7 @@ void write_damping_cache(const fs::path& file, const std::string& keys, const st
     out.write(reinterpret_cast<const char*>(&nkeys), sizeof nkeys);
     out.write(keys.data(), static_cast<std::streamsize>(keys.size()));
     const std::string values(reinterpret_cast<const char*>(b33.data()), n * sizeof(double));
-    const std::uint64_t sum = fnv1a(values);  // a damaged file is not read
+    const std::uint64_t sum = fnv1a64(values);  // a damaged file is not read
     out.write(reinterpret_cast<const char*>(&n), sizeof n);
     out.write(values.data(), static_cast<std::streamsize>(values.size()));
     out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
@@ -209,7 +201,7 @@ void solve_damping_jobs(std::vector<DampingJob>& jobs, double lpp) {
   if (!dir.empty()) {
     char name[64];
     std::snprintf(name, sizeof name, "immersion-damping-%016llx.bin",
-                  static_cast<unsigned long long>(fnv1a(all_keys)));
+                  static_cast<unsigned long long>(fnv1a64(all_keys)));
     file = dir / name;
     std::vector<double> cached(jobs.size());
     if (read_damping_cache(file, all_keys, cached)) {

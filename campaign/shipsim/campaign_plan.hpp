@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shipsim/config.hpp"
+#include "shipsim/fnv1a.hpp"
 
 namespace shipsim::campaign {
 
@@ -72,7 +73,7 @@ std::vector<std::string> case_overrides(const Plan& p, const Condition& c, std::
 // The case's resolved configuration (throws ConfigError naming the plan).
 Config case_config(const Plan& p, const Condition& c, std::uint64_t seed);
 
-// 64-bit FNV-1a, the hash used for seeds, fingerprints and the row checksums.
-std::uint64_t fnv1a64(const std::string& s, std::uint64_t h = 1469598103934665603ULL);
+// 64-bit FNV-1a (shipsim/fnv1a.hpp), the hash used for seeds, fingerprints and the row checksums.
+using shipsim::fnv1a64;
 
 }  // namespace shipsim::campaign
