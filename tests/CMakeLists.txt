@@ -55,12 +55,20 @@ shipsim_unit_test(view_data_test unit/view_data_test.cpp)
 target_link_libraries(view_data_test PRIVATE shipsim_viewer)
 
 # Integration tests of the process network (each in its own network namespace).
+# SHIPSIM_SANITIZED: the scripts assert their timing checks in the Release build and only report
+# them under the sanitizers (tests/integration/lib.sh timing_check).
+if(SHIPSIM_SANITIZE)
+  set(shipsim_sanitized ON)
+else()
+  set(shipsim_sanitized OFF)
+endif()
+set(SHIPSIM_TEST_ENV "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;SHIPSIM_SANITIZED=${shipsim_sanitized}")
 find_program(UNSHARE unshare REQUIRED)
 # shipsim_net_test(name script [PARALLEL])
 function(shipsim_net_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/${script})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    ENVIRONMENT "${SHIPSIM_TEST_ENV}"
     TIMEOUT 300)
   # Each test's network lives in its own namespace, so tests never cross. PARALLEL tests assert
   # nothing about time (logs compared whole, seq gaps, exit codes): they run beside other tests,
@@ -174,12 +182,12 @@ shipsim_unit_test(campaign_test unit/campaign_test.cpp)
 target_link_libraries(campaign_test PRIVATE shipsim_campaign shipsim_logger)  # logger: summarize a case's log
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/campaign.sh)
 set_tests_properties(campaign PROPERTIES
-  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  ENVIRONMENT "${SHIPSIM_TEST_ENV}"
   TIMEOUT 300 RUN_SERIAL TRUE)
 # scripts/slurm/campaign.sbatch under a real one-node Slurm started by the test (skips without it).
 add_test(NAME slurm_campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_campaign.sh)
 set_tests_properties(slurm_campaign PROPERTIES
-  ENVIRONMENT "SHIPSIM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SHIPSIM_ROOT=${PROJECT_SOURCE_DIR};SHIPSIM_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  ENVIRONMENT "${SHIPSIM_TEST_ENV}"
   TIMEOUT 300 RUN_SERIAL TRUE)
 
 # Decks and what stands on them: weir and orifice flows, the heeled well, the loll of a barge with

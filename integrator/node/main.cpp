@@ -36,8 +36,21 @@ using namespace shipsim;
 // 1.6-2.2x slower with 100 µs); $SHIPSIM_SPIN_US turns it on where cores are to spare.
 constexpr int kSpinUs = 0;
 
+// The silence detector's two settings. A request unanswered for retry_s is sent again; one
+// unanswered timeout_s after its first send is an error. Each wait ends at whichever comes
+// first, so the error is raised at the deadline itself, not at the first retry past it
+// (tests/integration/hull_killed.sh bounds the detection by timeout_s plus scheduling).
 struct Timing {
   double retry_s, timeout_s;
+  // Seconds to wait for an answer now: to the next re-send or to the deadline.
+  double next_wait(Clock::time_point first_sent, Clock::time_point last_sent) const {
+    return std::max(0.0, std::min(retry_s - seconds_since(last_sent),
+                                  timeout_s - seconds_since(first_sent)));
+  }
+  bool expired(Clock::time_point first_sent) const {
+    return seconds_since(first_sent) >= timeout_s;
+  }
+  bool resend_due(Clock::time_point last_sent) const { return seconds_since(last_sent) >= retry_s; }
 };
 
 // ForceSource over LCM: request/reply with ids, retries and a deadline.
@@ -152,16 +165,20 @@ class LcmForceClient final : public ForceSource {
     const auto t0 = Clock::now();
     StageTimes::add(t_pack_, ta, t0);
     bool first = true;
+    auto last_sent = t0;
     while (true) {
-      node_.publish(channel::kForceRequest, request_);
-      const auto t_sent = timed ? Clock::now() : Clock::time_point{};
-      if (first) StageTimes::add(t_send_, t0, t_sent);
-      const bool answered = node_.wait_until([this] { return have_reply_; }, timing_.retry_s);
-      if (first && answered) StageTimes::add(t_wait_, t_sent, Clock::now());
+      if (first || timing_.resend_due(last_sent)) {
+        node_.publish(channel::kForceRequest, request_);
+        last_sent = Clock::now();
+      }
+      if (first) StageTimes::add(t_send_, t0, last_sent);
+      const bool answered =
+          node_.wait_until([this] { return have_reply_; }, timing_.next_wait(t0, last_sent));
+      if (first && answered) StageTimes::add(t_wait_, last_sent, Clock::now());
       first = false;
       if (answered) break;
       if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
-      if (seconds_since(t0) >= timing_.timeout_s) {
+      if (timing_.expired(t0)) {
         throw NodeError("hull_forces",
                         "hull_forces (shipsim-hull) silent for " +
                             std::to_string(seconds_since(t0)) + " s: no " + channel::kForceReply +
@@ -235,14 +252,18 @@ class LcmRudderClient final : public RudderSource {
     const auto t0 = Clock::now();
     // Re-sent exactly as first published (the recorder adds the wave elevation at G).
     const auto msg = recorder_ ? recorder_->state_message(s) : to_message(s);
-    while (!node_.wait_until([this] { return answered_; }, timing_.retry_s)) {
+    auto last_sent = t0;  // the state was published by the caller just before
+    while (!node_.wait_until([this] { return answered_; }, timing_.next_wait(t0, last_sent))) {
       if (stop_requested()) throw NodeError("integrator", "stopped by a signal");
-      if (seconds_since(t0) >= timing_.timeout_s) {
+      if (timing_.expired(t0)) {
         throw NodeError("autopilot", "autopilot silent for " + std::to_string(seconds_since(t0)) +
                                          " s: no " + channel::kRudderCmd + " for state seq " +
                                          std::to_string(s.seq));
       }
-      node_.publish(channel::kState, msg);
+      if (timing_.resend_due(last_sent)) {
+        node_.publish(channel::kState, msg);
+        last_sent = Clock::now();
+      }
     }
     if (t_rudder_) StageTimes::add(t_rudder_, t0, Clock::now());
     return cmd_;

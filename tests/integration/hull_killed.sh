@@ -1,8 +1,11 @@
-# Killing the hull process mid-run: the integrator stops within 5 s with a message naming the silent
-# node, the launcher exits 1 (docs/USER_GUIDE.md: 1 on an error) and leaves no process behind, and
-# the log reads cleanly. A hung hull process (SIGSTOP: alive, silent) ends the run the same way
-# after run.node_timeout_s. The wave process only publishes the latched WAVE_FIELD: once the hull
-# has it, its death changes nothing, and the run completes bit-identical to one it lived through.
+# Killing the hull process mid-run: the integrator names the silent node run.node_timeout_s after
+# its last unanswered request, the launcher exits 1 (docs/USER_GUIDE.md: 1 on an error) and leaves
+# no process behind, and the log reads cleanly. A hung hull process (SIGSTOP: alive, silent) ends
+# the run the same way. The wave process only publishes the latched WAVE_FIELD: once the hull has
+# it, its death changes nothing, and the run completes bit-identical to one it lived through.
+#
+# What is timed, and against what: lib.sh check_detection (the detector at its deadline, the
+# launcher's teardown; asserted in the Release build, reported in the sanitizer build).
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/default.ini" "$TMP/long.ini"
 "$LAUNCH" --scenario "$TMP/long.ini" --set integrator.t_end=3600 --out "$TMP/run" \
@@ -19,7 +22,8 @@ sleep 1.0  # well into the run
 check "the hull process was found" [ -n "$hull" ]
 signal_and_wait KILL "$hull" "$launcher"
 check "the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
-check "the run stops within 5 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }'
+check_detection killed "$TMP/run/run.lcmlog" "$TMP/stdout" "$(resolved run.rpc_retry_s "$TMP/run/run.lcmlog")" 0 \
+  "$TMP/run/force.lcmlog" SHIPSIM_FORCE_REQUEST
 check "the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/stderr"
 sleep 0.2
 check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(leftover_processes)" ]
@@ -51,7 +55,8 @@ sleep 1.0
 check "hung: the hull process was found" [ -n "$hull" ]
 signal_and_wait STOP "$hull" "$launcher"
 check "hung: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
-check "hung: the run stops within 1 + 3 s of the stop (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 4) }'
+check_detection hung "$TMP/hung/run.lcmlog" "$TMP/hung.out" "$(resolved run.rpc_retry_s "$TMP/hung/run.lcmlog")" 0 \
+  "$TMP/hung/force.lcmlog" SHIPSIM_FORCE_REQUEST
 check "hung: the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/hung.err"
 check "hung: its last event is the error from hull_forces" \
   holds '.end.kind == "error" and .end.node == "hull_forces"' "$TMP/hung/summary.json"

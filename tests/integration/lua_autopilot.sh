@@ -33,16 +33,17 @@ check "shipsim-log compare: 0 % for roll and yaw rate" \
 sleep 0.2
 check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(leftover_processes)" ]
 
-# An autopilot command that exits at once: the integrator names the silent autopilot.
-t0=$(date +%s.%N)
+# An autopilot command that exits at once: the integrator names the silent autopilot
+# run.node_timeout_s after it first published the state (seq 0) that nobody answers; the time
+# the other nodes take to start (the hull's tables) is not part of it.
 "$LAUNCH" --scenario "$TMP/default.ini" --set run.node_timeout_s=1 --out "$TMP/silent" \
   --autopilot "exit 0" > "$TMP/stdout2" 2> "$TMP/stderr2"
 rc=$?
-t1=$(date +%s.%N)
-elapsed=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
 check "silent autopilot: exit status 1 (was $rc)" [ "$rc" = 1 ]
 check "silent autopilot: the error names it ($(tail -n 1 "$TMP/stderr2"))" grep -q "autopilot silent" "$TMP/stderr2"
-check "silent autopilot: stopped within 5 s (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 5) }'
+t_signal=$(log_time "$TMP/silent/run.lcmlog" SHIPSIM_STATE first)
+check_detection "silent autopilot" "$TMP/silent/run.lcmlog" "$TMP/stdout2" 0 0 \
+  "$TMP/silent/run.lcmlog" SHIPSIM_STATE
 check "silent autopilot: the log ends with the error event" \
   grep -q '"end":{"kind":"error","t_s":[^,]*,"node":"autopilot"' "$TMP/silent/summary.json"
 sleep 0.2

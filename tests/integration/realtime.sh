@@ -109,7 +109,12 @@ sleep 1.5  # well into the run
 check "killed: the autopilot process was found" [ -n "$pilot" ]
 signal_and_wait KILL "$pilot" "$launcher"
 check "killed: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
-check "killed: the run stops within 3 s of the kill (took $elapsed s)" awk -v e="$elapsed" 'BEGIN { exit !(e < 3) }'
+# Real time looks for silence once per interval (output_dt / factor, the factor is 1 here), when
+# it publishes a state: the first state left unanswered was published at most one interval before
+# the kill or after it, and its deadline is seen at the first look past it.
+interval=$(resolved integrator.output_dt "$TMP/killed/run.lcmlog")
+check_detection killed "$TMP/killed/run.lcmlog" "$TMP/killed.out" "$interval" \
+  "$(awk -v i="$interval" 'BEGIN { print 2 * i }')"
 check "killed: the error names the autopilot" grep -q "autopilot silent for .* (real-time mode)" "$TMP/killed.err"
 check "killed: the log's last event is the error from autopilot" \
   holds '.end.kind == "error" and .end.node == "autopilot"' "$TMP/killed/summary.json"
