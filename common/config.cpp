@@ -451,6 +451,11 @@ std::vector<KeySpec> build_schema() {
        "eigenvalue test: each-step (every flagged step, as in the paper's figures) or dopri "
        "(15 hits without 6 clean steps between, Hairer's dopri5)",
        one_of({"each-step", "dopri"})},
+      {"integrator.stiffness_test", "paper",
+       "eigenvalue test: paper (the stage-difference quotient of eq. 43 as it is) or robust (a "
+       "quotient beyond the threshold confirmed by the directional derivative of f at the stage, "
+       "one more evaluation: a kink of f between the stages no longer reads as stiffness)",
+       one_of({"paper", "robust"})},
       {"integrator.auto_tests", "eigen",
        "method auto: the stiffness test(s) that switch it to its implicit method: eigen (h|lambda| "
        "beyond the threshold), beta (second estimate below the first), either or both",

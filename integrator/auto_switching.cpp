@@ -81,6 +81,8 @@ void AutoSwitching::sync_counters() {
   stats_.lu_decompositions = a.lu_decompositions + b.lu_decompositions;
   stats_.newton_iterations = a.newton_iterations + b.newton_iterations;
   stats_.unconverged_steps = b.unconverged_steps;
+  stats_.stiff_eigen_unconfirmed = a.stiff_eigen_unconfirmed;  // the explicit method's quotients
+  stats_.confirmation_f_evals = a.confirmation_f_evals;
   stats_.unconverged_first_t = b.unconverged_first_t;
   stats_.convergence_rate_sum = a.convergence_rate_sum + b.convergence_rate_sum;
   stats_.convergence_rate_count = a.convergence_rate_count + b.convergence_rate_count;

@@ -13,7 +13,29 @@ void ExplicitRungeKutta::do_initialize(int n) {
   K_.setZero(n, tab_.stages);
   Y_.setZero(n);
   Y_stiff_.setZero(n);
+  Z_.setZero(n);
+  F_z_.setZero(n, 1);
   k0_ = K0::kNone;
+}
+
+double ExplicitRungeKutta::stage_h_lambda(double t_j, double h, int j) {
+  const double den = (Y_ - Y_stiff_).norm();
+  if (!(den > 0)) return -1;
+  const double secant = h * (K_.col(j) - K_.col(tab_.stiff_stage_i)).norm() / den;
+  if (options().stiffness_test != SolverOptions::StiffnessTest::kRobust ||
+      !(secant > stiffness_threshold())) {
+    return secant;
+  }
+  // |J d| at Y_j along the unit vector d of the stage difference: a forward difference at a
+  // step sqrt(eps) relative to the state (its error is O(step |f''|) plus O(eps |f| / step)).
+  const double step = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, Y_.norm());
+  Z_ = Y_ + (step / den) * (Y_ - Y_stiff_);
+  const std::int64_t before = stats_.f_evals;
+  eval(1, &t_j, Z_, F_z_.col(0));
+  stats_.confirmation_f_evals += stats_.f_evals - before;
+  const double tangent = h * (F_z_.col(0) - K_.col(j)).norm() / step;
+  if (!(tangent > stiffness_threshold())) ++stats_.stiff_eigen_unconfirmed;
+  return tangent;
 }
 
 bool ExplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err) {
@@ -36,8 +58,8 @@ bool ExplicitRungeKutta::do_step(double t, const Vec& y, double h, Vec& y_new, V
     eval(1, &ti, Y_, K_.col(i));
     if (i == tab_.stiff_stage_j) {
       // Both stages at t + h: |lambda| ~ |f(Y_j) - f(Y_i)| / |Y_j - Y_i| (a power-method step).
-      const double den = (Y_ - Y_stiff_).norm();
-      if (den > 0) report_h_lambda(h * (K_.col(i) - K_.col(tab_.stiff_stage_i)).norm() / den);
+      const double hl = stage_h_lambda(ti, h, i);
+      if (hl >= 0) report_h_lambda(hl);
     }
   }
   y_new = y;

@@ -49,6 +49,9 @@ RunSettings RunSettings::from_config(const Config& c) {
   s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
   s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
   s.solver.dopri_counting = c.str("integrator.stiffness_counting") == "dopri";
+  s.solver.stiffness_test = c.str("integrator.stiffness_test") == "robust"
+                               ? ode::SolverOptions::StiffnessTest::kRobust
+                               : ode::SolverOptions::StiffnessTest::kPaper;
   const std::string tests = c.str("integrator.auto_tests");
   s.solver.auto_tests = tests == "beta"     ? ode::SolverOptions::AutoTests::kBeta
                         : tests == "either" ? ode::SolverOptions::AutoTests::kEither

@@ -451,6 +451,8 @@ void write_json(const Summary& s, std::ostream& out) {
   j.key("beta_first_t_s");
   first(s.last_stats ? s.last_stats->stiff_beta_first_t_s : -1.0);
   j.key("max_h_lambda").value(s.last_stats ? s.last_stats->max_h_lambda : 0.0);
+  j.key("eigen_unconfirmed").value(s.last_stats ? s.last_stats->stiff_eigen_unconfirmed : 0);
+  j.key("confirmation_f_evals").value(s.last_stats ? s.last_stats->confirmation_f_evals : 0);
   j.end_object();
   j.key("messages").begin_object();
   for (const auto& [ch, n] : s.messages) j.key(ch).value(n);
@@ -603,6 +605,13 @@ void write_text(const Summary& s, std::ostream& out) {
                   st.stiff_beta_first_t_s >= 0 ? std::to_string(st.stiff_beta_first_t_s).c_str() : "never",
                   st.max_h_lambda);
     out << buf;
+    if (st.confirmation_f_evals > 0) {
+      std::snprintf(buf, sizeof buf,
+                    "            robust test: %lld quotients not confirmed by the derivative (%lld f-evals)\n",
+                    static_cast<long long>(st.stiff_eigen_unconfirmed),
+                    static_cast<long long>(st.confirmation_f_evals));
+      out << buf;
+    }
   }
   out << "messages    (channel: count, seq gaps)\n";
   for (const auto& [ch, n] : s.messages) {

@@ -163,18 +163,25 @@ int record_udpm(const std::string& url, long recv_buf, const std::string& out, i
   shipsim::logs::ThreadedLogWriter writer(out, flush_ms);
   const shipsim::logs::UdpmTap::Sink sink = [&](const std::string& ch, const std::uint8_t* d,
                                                 std::size_t n, std::int64_t utime) {
-    writer.push(ch, d, n, utime);
+    writer.push(ch, d, n, utime, false);
+  };
+  // One wake-up of the writer per drain that found anything (tests/integration/record_tap.sh).
+  const auto drain = [&] {
+    const int n = tap->drain(sink);
+    if (n > 0) writer.wake();
+    return n;
   };
   try {
     while (!shipsim::stop_requested()) {
-      tap->drain(sink);
+      drain();
       std::this_thread::sleep_for(kDrain);
     }
-    // Everything the kernel already holds is still written: drain until 50 ms of silence.
-    for (int quiet = 0; quiet < 10;) {
-      quiet = tap->drain(sink) > 0 ? 0 : quiet + 1;
-      std::this_thread::sleep_for(kDrain);
-    }
+    // Everything the kernel already holds is still written: drain until 50 ms of silence,
+    // waiting on the socket (one wake-up when the bus is quiet, as at the end of a run; the
+    // launcher's teardown bound in tests/integration/lib.sh counts it so).
+    do {
+      drain();
+    } while (tap->wait_readable(50));
   } catch (const std::exception& e) {
     std::cerr << kProgram << ": " << url << ": " << e.what() << "\n";
     finish(writer, out, json);

@@ -26,7 +26,7 @@ ThreadedLogWriter::ThreadedLogWriter(const std::string& path, int flush_interval
 ThreadedLogWriter::~ThreadedLogWriter() { close(); }
 
 void ThreadedLogWriter::push(const std::string& channel, const void* data, std::size_t size,
-                             std::int64_t recv_utime) {
+                             std::int64_t recv_utime, bool wake) {
   Event e;
   e.channel = channel;
   const auto* bytes = static_cast<const std::uint8_t*>(data);
@@ -38,7 +38,7 @@ void ThreadedLogWriter::push(const std::string& channel, const void* data, std::
     ++stats_.received;
     if (queue_.size() > stats_.max_backlog) stats_.max_backlog = queue_.size();
   }
-  wake_.notify_one();
+  if (wake) wake_.notify_one();
 }
 
 void ThreadedLogWriter::run() {

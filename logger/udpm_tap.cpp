@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
@@ -153,6 +154,15 @@ void LcmDatagrams::feed(std::uint64_t sender, const std::uint8_t* p, std::size_t
   if (++f.received == f.fragments) {
     sink(f.channel, f.data.data(), f.data.size(), utime);
     partial_.erase(sender);
+  }
+}
+
+bool UdpmTap::wait_readable(int timeout_ms) const {
+  pollfd p{fd_, POLLIN, 0};
+  for (;;) {
+    const int r = ::poll(&p, 1, timeout_ms);
+    if (r >= 0) return r > 0;
+    if (errno != EINTR) return false;  // (a signal during the closing drain: look again)
   }
 }
 

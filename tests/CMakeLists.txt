@@ -29,7 +29,8 @@ target_include_directories(mesh_ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrat
 
 shipsim_unit_test(integrator_test unit/convergence_test.cpp unit/no_allocation_test.cpp
   support/allocation_counter.cpp
-  unit/order_conditions_test.cpp unit/stiffness_test.cpp unit/auto_switching_test.cpp)
+  unit/order_conditions_test.cpp unit/stiffness_test.cpp unit/robust_stiffness_test.cpp
+  unit/auto_switching_test.cpp)
 target_link_libraries(integrator_test PRIVATE shipsim_integrator)
 
 shipsim_unit_test(ship_test unit/sign_conventions_test.cpp unit/hull_linear_model_test.cpp

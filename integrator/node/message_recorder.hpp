@@ -81,6 +81,8 @@ class MessageRecorder final : public Recorder {
     m.lu_decompositions = st.lu_decompositions;
     m.newton_iterations = st.newton_iterations;
     m.unconverged_steps = st.unconverged_steps;
+    m.stiff_eigen_unconfirmed = st.stiff_eigen_unconfirmed;
+    m.confirmation_f_evals = st.confirmation_f_evals;
     m.mean_convergence_rate = st.mean_convergence_rate();
     m.error_norm = st.last_error_norm;
     m.h_lambda = st.last_h_lambda;

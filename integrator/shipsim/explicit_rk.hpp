@@ -30,6 +30,11 @@ class ExplicitRungeKutta final : public Integrator {
   Mat K_;        // stage derivatives, n x s
   Vec Y_;        // stage argument
   Vec Y_stiff_;  // argument of the first eigenvalue stage
+  Vec Z_;        // integrator.stiffness_test = robust: Y_j moved along Y_j - Y_i
+  Mat F_z_;      // and f there (n x 1)
+  // h|lambda| of the eigenvalue stages (eq. 43), confirmed by a directional derivative when the
+  // test is robust (SolverOptions::StiffnessTest).
+  double stage_h_lambda(double t_j, double h, int j);
   // Where f(t, y) of the coming step is: nowhere, in the last stage of the accepted step (FSAL), or
   // already in stage 0 (a retry after a rejection from the same point).
   enum class K0 { kNone, kInLastStage, kInFirstStage } k0_ = K0::kNone;

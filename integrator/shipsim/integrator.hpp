@@ -69,6 +69,10 @@ struct Statistics {
   bool stiff_beta_detected = false;
   double stiff_beta_first_t = std::numeric_limits<double>::quiet_NaN();
   double last_beta_ratio = -1;  // |err2| / |err1| of the last step, -1 if not applicable
+  // integrator.stiffness_test = robust: quotients beyond the threshold that the directional
+  // derivative did not confirm, and the evaluations the confirmations cost.
+  std::int64_t stiff_eigen_unconfirmed = 0;
+  std::int64_t confirmation_f_evals = 0;
   // Method auto: which of its two methods takes the steps (-1: not a switching method), its
   // switches, the first kMaxSwitchLog of them in order (reserved, so a switch does not allocate).
   static constexpr std::size_t kMaxSwitchLog = 4096;
@@ -95,6 +99,14 @@ struct SolverOptions {
   bool stiffness_detection = true;
   double stiffness_threshold = 0;            // h|lambda| bound; 0: the method's default
   bool dopri_counting = false;               // 15 hits / 6 resets instead of every flagged step
+  // integrator.stiffness_test. kPaper: the eigenvalue test takes the stage-difference quotient
+  // |f(Y_j) - f(Y_i)| / |Y_j - Y_i| (eq. 43) as it is. kRobust: a quotient beyond the threshold
+  // is confirmed by the directional derivative of f at Y_j along Y_j - Y_i (one more evaluation);
+  // the quotient is a Lipschitz constant, and a kink of f between the stages (a rate limit, a
+  // panel going wet) makes it large with no fast mode. The derivative is the step's estimate
+  // then. Implicit and Rosenbrock methods take |lambda| from their Jacobian: the same either way.
+  enum class StiffnessTest { kPaper, kRobust };
+  StiffnessTest stiffness_test = StiffnessTest::kPaper;
   int beta_successes = 15;                   // paper: beta = 15
   // Method auto (auto_switching.hpp; the [integrator] auto_* keys): the test(s) that send it to
   // the implicit method, after how many flagged steps (without 6 clean ones between, as dopri5

@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
       ("roll-phi-v", po::value<double>(), "ship-roll: angle of vanishing stability [rad] (default 1.2)")
       ("roll-zeta", po::value<double>(), "ship-roll: linear damping ratio (default 0.03)")
       ("roll-b2", po::value<double>(), "ship-roll: quadratic damping [N m s^2] (default 1e6)")
+      ("stiffness-test", po::value<std::string>()->default_value("paper"),
+       "eigenvalue test: paper (the stage quotient, eq. 43) or robust (confirmed by a directional derivative)")
       ("json", "print JSON");
   const std::string purpose =
       "Integrates a standard ODE test problem and reports accuracy and cost.\n"
@@ -103,6 +105,14 @@ int main(int argc, char** argv) {
     if (!integ) {
       throw ConfigError("--method '" + method + "': unknown method (allowed: " + allowed_methods() + ")");
     }
+    const std::string test = vm["stiffness-test"].as<std::string>();
+    if (test != "paper" && test != "robust") {
+      throw ConfigError("--stiffness-test '" + test + "': allowed paper, robust");
+    }
+    SolverOptions solver;
+    solver.stiffness_test = test == "robust" ? SolverOptions::StiffnessTest::kRobust
+                                             : SolverOptions::StiffnessTest::kPaper;
+    integ->set_options(solver);
     const bool fixed = vm.count("h") > 0, adaptive = vm.count("rtol") > 0;
     if (fixed == adaptive) {
       throw ConfigError(std::string(fixed ? "--h and --rtol were both given" : "neither --h nor --rtol was given") +
@@ -182,6 +192,9 @@ int main(int argc, char** argv) {
       j.key("stiff_detected").value(stiff);
       j.key("stiff_first_t");
       if (stiff && std::isfinite(stiff_t)) j.value(stiff_t); else j.null();
+      j.key("eigen_steps").value(s.stiff_eigen_steps);
+      j.key("eigen_unconfirmed").value(s.stiff_eigen_unconfirmed);
+      j.key("confirmation_f_evals").value(s.confirmation_f_evals);
       j.key("max_h_lambda");
       if (s.last_h_lambda >= 0) j.value(s.max_h_lambda); else j.null();  // null: no estimate made
       j.key("mean_convergence_rate");

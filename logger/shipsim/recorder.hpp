@@ -33,8 +33,12 @@ class ThreadedLogWriter {
   ThreadedLogWriter(const ThreadedLogWriter&) = delete;
   ThreadedLogWriter& operator=(const ThreadedLogWriter&) = delete;
 
-  // Called by the receiving thread: copies the event and returns at once.
-  void push(const std::string& channel, const void* data, std::size_t size, std::int64_t recv_utime);
+  // Called by the receiving thread: copies the event and returns at once. With wake = false
+  // the writer is not told (a tap queues a whole drain, then calls wake() once: the writer wakes
+  // once per drain, not once per message).
+  void push(const std::string& channel, const void* data, std::size_t size, std::int64_t recv_utime,
+            bool wake = true);
+  void wake() { wake_.notify_one(); }
   // Writes everything queued, flushes, closes the file and joins the writer. Idempotent.
   void close();
   Stats stats() const;

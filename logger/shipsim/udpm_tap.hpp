@@ -54,6 +54,8 @@ class UdpmTap {
 
   // Hands every whole message queued so far to `sink`; returns the datagrams read.
   int drain(const Sink& sink);
+  // Blocks until a datagram is queued or `timeout_ms` pass; true if one is queued.
+  bool wait_readable(int timeout_ms) const;
   std::int64_t foreign() const { return datagrams_.foreign(); }
 
  private:

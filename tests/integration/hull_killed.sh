@@ -23,7 +23,7 @@ check "the hull process was found" [ -n "$hull" ]
 signal_and_wait KILL "$hull" "$launcher"
 check "the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check_detection killed "$TMP/run/run.lcmlog" "$TMP/stdout" "$(resolved run.rpc_retry_s "$TMP/run/run.lcmlog")" 0 \
-  "$TMP/run/force.lcmlog" SHIPSIM_FORCE_REQUEST
+  "$TMP/run/force.lcmlog" SHIPSIM_FORCE_REQUEST "$TMP/stderr"
 check "the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/stderr"
 sleep 0.2
 check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(leftover_processes)" ]
@@ -56,7 +56,7 @@ check "hung: the hull process was found" [ -n "$hull" ]
 signal_and_wait STOP "$hull" "$launcher"
 check "hung: the launcher exits 1 (rc $rc)" [ "$rc" = 1 ]
 check_detection hung "$TMP/hung/run.lcmlog" "$TMP/hung.out" "$(resolved run.rpc_retry_s "$TMP/hung/run.lcmlog")" 0 \
-  "$TMP/hung/force.lcmlog" SHIPSIM_FORCE_REQUEST
+  "$TMP/hung/force.lcmlog" SHIPSIM_FORCE_REQUEST "$TMP/hung.err"
 check "hung: the error names the silent node" grep -q "hull_forces (shipsim-hull) silent" "$TMP/hung.err"
 check "hung: its last event is the error from hull_forces" \
   holds '.end.kind == "error" and .end.node == "hull_forces"' "$TMP/hung/summary.json"

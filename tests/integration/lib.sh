@@ -143,7 +143,7 @@ resolved() {
     "$ROOT/docs/SCENARIO_KEYS.md")
   echo "$v"
 }
-# check_detection NAME LOG OUT EARLY LATE [SENT_LOG SENT_CHANNEL]: a node was signalled at
+# check_detection NAME LOG OUT EARLY LATE [SENT_LOG SENT_CHANNEL ERR]: a node was signalled at
 # $t_signal (signal_and_wait) or never answered, and the integrator must name it silent. Checks,
 # for that run, with timeout the run's own run.node_timeout_s and A the scheduling allowance
 # measured now (scheduling_allowance):
@@ -152,19 +152,24 @@ resolved() {
 #   message may have gone out (a healthy node answers a request within run.rpc_retry_s; a
 #   real-time state is published once an interval). Asserted in every build: slowness cannot
 #   make a detector early;
-# - the detector fires at its deadline: in lock-step, where the unanswered message is re-sent
-#   unchanged (the last on SENT_CHANNEL in SENT_LOG), from its first sending to the EVENT between
-#   timeout - A and timeout + A (each wait ends at the deadline); in real time (no SENT_CHANNEL),
-#   from the signal to the EVENT at most timeout + LATE + A, LATE the detector's granularity;
+# - the detector fires at its deadline: in lock-step, the silence the integrator states in its
+#   error line ("silent for X s", in ERR) lies between timeout and timeout + 0.001 s (LCM's
+#   wait granularity) + A, and from the first sending of the unanswered message (the last on
+#   SENT_CHANNEL in SENT_LOG: it is re-sent unchanged) to the EVENT is at least timeout - A; in
+#   real time (no SENT_CHANNEL), from the signal to the EVENT at most timeout + LATE + A, LATE the
+#   detector's granularity;
 # - the launcher's teardown ("stopped in", its own report in OUT): its 0.3 s drain, then each node
 #   ends within one 50 ms LCM wait of its TERM (a stopped one is sent CONT with it), the recorders
-#   after their 50 ms closing drain, side by side, each seen by the launcher's 50 ms poll:
-#   0.3 + (0.05 + 0.05) + (0.05 + 0.05) s, plus one allowance per wake-up on that path (five);
+#   after their 50 ms of silence on the bus, side by side, each seen by the launcher's 50 ms poll:
+#   0.3 + (0.05 + 0.05) + (0.05 + 0.05) s, plus one allowance per wake-up on that path: the
+#   launcher's three (its drain, one poll round for the nodes, one for the recorders; it forks
+#   nothing there), a node's one, a recorder's four (its loop, the end of its silence, its
+#   writer's flush and join): eight;
 # - the summary of the log is work, not latency: its time is reported, not bounded.
 # The last three are timing_check: asserted in the Release build, reported in the sanitizer build.
 check_detection() {
-  local name=$1 log=$2 out=$3 early=$4 late=$5 sent_log=${6:-} sent_channel=${7:-}
-  local timeout a t_event detect t_sent since_sent stopped summarised
+  local name=$1 log=$2 out=$3 early=$4 late=$5 sent_log=${6:-} sent_channel=${7:-} err=${8:-}
+  local timeout a t_event detect t_sent since_sent stated stopped summarised
   timeout=$(resolved run.node_timeout_s "$log")
   a=$(scheduling_allowance)
   t_event=$(log_time "$log" SHIPSIM_EVENT last)
@@ -174,18 +179,24 @@ check_detection() {
   if [ -n "$sent_channel" ]; then
     t_sent=$(log_time "$sent_log" "$sent_channel" last-first-sent)
     since_sent=$(seconds_between "$t_sent" "$t_event")
+    stated=$(sed -n 's/.* silent for \([0-9.]*\) s.*/\1/p' "$err" | head -n 1)
   fi
-  echo "$name: from the signal $detect s${since_sent:+, from the first sending of the unanswered $sent_channel $since_sent s} (timeout $timeout s, allowance $a s); teardown $stopped s; summary $summarised s"
+  echo "$name: from the signal $detect s${since_sent:+, from the first sending of the unanswered $sent_channel $since_sent s, stated $stated s} (timeout $timeout s, allowance $a s); teardown $stopped s; summary $summarised s"
   check "$name: the detector is not early: $detect s from the signal >= timeout $timeout - $early s" \
     awk -v d="$detect" -v t="$timeout" -v e="$early" 'BEGIN { exit !(d >= t - e) }'
   if [ -n "$sent_channel" ]; then
-    timing_check "$name: the detector fires at its deadline: $since_sent s from the first sending = timeout $timeout +- allowance $a s" \
-      awk -v d="$since_sent" -v t="$timeout" -v a="$a" 'BEGIN { exit !(d >= t - a && d <= t + a) }'
+    check "$name: the error line states the silence ($stated s)" [ -n "$stated" ]
+    check "$name: the detector is not early: $stated s stated >= timeout $timeout s" \
+      awk -v d="${stated:-0}" -v t="$timeout" 'BEGIN { exit !(d >= t) }'
+    check "$name: nor by the log: $since_sent s from the first sending >= timeout $timeout - allowance $a s" \
+      awk -v d="$since_sent" -v t="$timeout" -v a="$a" 'BEGIN { exit !(d >= t - a) }'
+    timing_check "$name: the detector fires at its deadline: $stated s stated <= timeout $timeout + 0.001 + allowance $a s" \
+      awk -v d="${stated:-99}" -v t="$timeout" -v a="$a" 'BEGIN { exit !(d <= t + 0.001 + a) }'
   else
     timing_check "$name: the detector fires by its deadline: $detect s from the signal <= timeout $timeout + $late + allowance $a s" \
       awk -v d="$detect" -v t="$timeout" -v l="$late" -v a="$a" 'BEGIN { exit !(d <= t + l + a) }'
   fi
   check "$name: the launcher reports its teardown" [ -n "$stopped" ]
-  timing_check "$name: the launcher's teardown $stopped s <= 0.3 + 2 x (0.05 + 0.05) + 5 x $a s" \
-    awk -v s="${stopped:-99}" -v a="$a" 'BEGIN { exit !(s <= 0.5 + 5 * a) }'
+  timing_check "$name: the launcher's teardown $stopped s <= 0.3 + 2 x (0.05 + 0.05) + 8 x $a s" \
+    awk -v s="${stopped:-99}" -v a="$a" 'BEGIN { exit !(s <= 0.5 + 8 * a) }'
 }

@@ -41,9 +41,9 @@ check "no process left behind ($(leftover_processes | tr '\n' ' '))" [ -z "$(lef
 rc=$?
 check "silent autopilot: exit status 1 (was $rc)" [ "$rc" = 1 ]
 check "silent autopilot: the error names it ($(tail -n 1 "$TMP/stderr2"))" grep -q "autopilot silent" "$TMP/stderr2"
-t_signal=$(log_time "$TMP/silent/run.lcmlog" SHIPSIM_STATE first)
+t_signal=$(log_time "$TMP/silent/run.lcmlog" SHIPSIM_STATE "$TMP/stderr2" first)
 check_detection "silent autopilot" "$TMP/silent/run.lcmlog" "$TMP/stdout2" 0 0 \
-  "$TMP/silent/run.lcmlog" SHIPSIM_STATE
+  "$TMP/silent/run.lcmlog" SHIPSIM_STATE "$TMP/stderr2"
 check "silent autopilot: the log ends with the error event" \
   grep -q '"end":{"kind":"error","t_s":[^,]*,"node":"autopilot"' "$TMP/silent/summary.json"
 sleep 0.2

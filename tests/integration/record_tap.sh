@@ -5,9 +5,8 @@
 # messages on a loaded machine, 431 of 619 in one CI run, so it is the reference for what it caught,
 # not for the count), and it is not woken per message: over 2000 round trips of shipsim-lcm-rtt
 # (4000 messages) its threads sleep and wake (voluntary context switches; preemption by a loaded
-# machine is not a wake-up) fewer than 2000 times beyond its idle rate (its own 5 ms drain and
-# 100 ms flush, measured first), half a wake-up per message (LCM's receiver: about 3 per message,
-# 12000 measured; the tap: about 200 in all, one per 5 ms drain).
+# machine is not a wake-up) as its drain and flush clocks say, not per message (LCM's receiver:
+# about 3 per message, 12000 measured; the tap: about 100 in all, one per 5 ms drain).
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
 port=$(( 20000 + RANDOM % 40000 ))
@@ -57,19 +56,20 @@ url2="udpm://239.255.76.67:$((port + 7))?ttl=0"
 rec=$!
 for _ in $(seq 1 100); do [ -f "$TMP/rtt.lcmlog" ] && break; sleep 0.02; done
 switches() { cat /proc/"$1"/task/*/status | awk '/^voluntary_ctxt_switches/ { s += $2 } END { print s }'; }
-# The recorder's own clock wakes it whatever the traffic (a drain every 5 ms, a flush every
-# 100 ms): that rate is measured first on the idle bus and taken off, so the count left is the
-# wake-ups the messages cause, whatever the build's speed stretches the run to.
-idle0=$(switches $rec); t_idle0=$(now_s)
-sleep 1
-idle1=$(switches $rec); t_idle1=$(now_s)
-rate=$(awk -v n=$((idle1 - idle0)) -v a="$t_idle0" -v b="$t_idle1" 'BEGIN { printf "%.1f", n / (b - a) }')
-before=$(switches $rec); t0=$(now_s)
+# The recorder is woken by its own clock, not by the messages: its receiving thread sleeps 5 ms
+# between drains (one wake-up each) and its writer is told once per drain that found anything and
+# at least every 100 ms (--flush-interval-ms): over D seconds at most 2 (D / 0.005 + 1) + D / 0.1
+# wake-ups, plus one per thread for the start and end of the count, whatever the number of
+# messages and however long a slower build makes D. LCM's receiver wakes about 3 times per message.
+before=$(switches $rec); t0=$EPOCHREALTIME
 "$BIN/shipsim-lcm-rtt" --lcm-url "$url2" --size 126 --count 2000 --json > "$TMP/rtt.json"
-during=$(( $(switches $rec) - before )); t1=$(now_s)
+during=$(( $(switches $rec) - before )); t1=$EPOCHREALTIME
 kill -INT $rec; wait $rec
-excess=$(awk -v n="$during" -v r="$rate" -v a="$t0" -v b="$t1" 'BEGIN { printf "%.0f", n - r * (b - a) }')
-echo "record_tap: $during wake-ups over $(seconds_between "$t0" "$t1") s of 4000 messages; idle rate $rate per s; $excess from the messages"
-check "recorder not woken per message: $excess wake-ups beyond its idle rate for 4000 messages (< 2000)" \
-  [ "$excess" -lt 2000 ]
+d=$(seconds_between "$t0" "$t1")
+bound=$(awk -v d="$d" 'BEGIN { printf "%d", 2 * (d / 0.005 + 1) + d / 0.1 + 2 }')
+echo "record_tap: $during wake-ups over $d s of 4000 messages (bound from the drain and flush clocks: $bound)"
+check "recorder woken by its clock, not per message: $during wake-ups in $d s for 4000 messages (<= $bound)" \
+  [ "$during" -le "$bound" ]
+# (How many per message depends on D, so on the build's speed: a timing check.)
+timing_check "and so fewer than half a wake-up per message here ($during for 4000)" [ "$during" -lt 2000 ]
 finish
