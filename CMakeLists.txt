@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(shipsim VERSION 0.1.0 LANGUAGES CXX)
 
-# Time-domain 6-DOF ship-motion simulator; see ../shared/DESIGN.md for the architecture.
+# Time-domain 6-DOF ship-motion simulator; see docs/references/architecture.md for the architecture.
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -3,7 +3,7 @@
 bench/stiffness_study.sh makes: the capsize study (shipsim-study), the spectrum of its rk4 run
 (shipsim-log eigen --json), the h x T sweep and the added-mass-form sweep (shipsim-study --sweep).
 Every number and every verdict below is computed from those files; the paper's figures are
-quoted from ../shared/reference/yeak-maimun-integration-stiffness.md (section 6, Table 2, section 7).
+quoted from docs/references/paper.md (§6, Table 2, §7).
 """
 import argparse
 import json

@@ -1,7 +1,7 @@
 # FindLCM: LCM 1.3.x as Debian ships it.
 # Debian's lcm.pc requires glib's -dev package (not pulled in by liblcm-dev) and there is no
 # lcmConfig.cmake, so we look for the header, library and lcm-gen directly
-# (see ../shared/reference/lcm.md, section 1.1).
+# (see docs/references/lcm.md §1.1).
 # Provides: LCM_FOUND, LCM_VERSION, LCM_GEN_EXECUTABLE, imported target LCM::lcm.
 find_path(LCM_INCLUDE_DIR NAMES lcm/lcm-cpp.hpp)
 find_library(LCM_LIBRARY NAMES lcm)

@@ -152,7 +152,7 @@ std::vector<KeySpec> build_schema() {
       {"wave.current_speed_mps", "0", "uniform current speed [m/s]", non_negative()},
       {"wave.current_direction_deg", "0",
        "direction the current flows toward, from north, clockwise [deg]", any_number()},
-      // Irregular seas (wave_model/shipsim/realisation.hpp; ship_physics.md 3.8).
+      // Irregular seas (wave_model/shipsim/realisation.hpp; docs/references/ship_physics.md §3.8).
       {"wave.spectrum", "ittc",
        "irregular sea spectrum: ittc (Bretschneider, from hs_m and tp_s), jonswap (hs_m, tp_s, "
        "gamma) or pierson-moskowitz (fully developed, from hs_m or wind_speed_mps)",
@@ -268,11 +268,11 @@ std::vector<KeySpec> build_schema() {
        "sectional cross-flow drag coefficient C_D on the local draft [-]", non_negative()},
       {"ship.resistance_coefficient", "0.006",
        "total resistance coefficient C_T on the wetted surface [-]", non_negative()},
-      // Capsize-physics couplings (issue 12; ../shared/reference/capsize_physics.md 3 and 4).
+      // Capsize-physics couplings (issue 12; docs/references/capsize_physics.md §3 and §4).
       {"ship.lateral_force_depth", "0.35",
        "acting point of the hull's lateral manoeuvring force (Clarke and cross-flow), below the "
        "waterline as a fraction of the draft: its roll moment is K = -z_H Y [-] (0.33-0.35 from "
-       "two published 4-DOF data sets, capsize_physics.md 3)",
+       "two published 4-DOF data sets, docs/references/capsize_physics.md §3)",
        number_in(0, 1, false, false)},
       {"forces.orbital_velocity", "on",
        "on: the rudder and the propeller see the incident wave's orbital velocity at the rudder, "
@@ -281,7 +281,7 @@ std::vector<KeySpec> build_schema() {
        one_of({"on", "off"})},
       {"forces.water_on_deck", "auto",
        "water shipped over the bulwark as a lumped mass on deck (weir and freeing-port flows, "
-       "quasi-static free surface; capsize_physics.md 6): auto (on when the hull has a "
+       "quasi-static free surface; docs/references/capsize_physics.md §6): auto (on when the hull has a "
        "bulwark), on, off (the volume stays 0)",
        one_of({"auto", "on", "off"})},
       {"propulsion.model", "propeller",
@@ -291,7 +291,7 @@ std::vector<KeySpec> build_schema() {
        one_of({"propeller", "constant-thrust"})},
       {"propeller.diameter_m", "",
        "propeller diameter D [m]; empty: 0.7 x the design draft (1.85 m on the A-2, the "
-       "reference note's assumed value, capsize_physics.md 4.2)",
+       "reference note's assumed value, docs/references/capsize_physics.md §4.2)",
        optional_positive("0.7 x the design draft")},
       {"propeller.pitch_ratio", "1.0", "pitch ratio P/D of the B-series propeller [-]",
        number_in(0.5, 1.4, false, false)},
@@ -299,16 +299,16 @@ std::vector<KeySpec> build_schema() {
        number_in(0.3, 1.05, false, false)},
       {"propeller.blades", "4", "number of blades Z", integer_in(2, 7)},
       {"propeller.wake_fraction", "0.236",
-       "Taylor wake fraction w (Holtrop & Mennen for the A-2, capsize_physics.md 4.2) [-]",
+       "Taylor wake fraction w (Holtrop & Mennen for the A-2, docs/references/capsize_physics.md §4.2) [-]",
        number_in(0, 0.8, false, false)},
       {"propeller.thrust_deduction", "0.222",
-       "thrust deduction t (Holtrop & Mennen for the A-2, capsize_physics.md 4.2) [-]",
+       "thrust deduction t (Holtrop & Mennen for the A-2, docs/references/capsize_physics.md §4.2) [-]",
        number_in(0, 0.8, false, false)},
       {"propeller.rudder_epsilon", "1.033",
-       "rudder wake ratio epsilon = (1 - w_R)/(1 - w_P) (Seiun Maru, capsize_physics.md 4.3) [-]",
+       "rudder wake ratio epsilon = (1 - w_R)/(1 - w_P) (Seiun Maru, docs/references/capsize_physics.md §4.3) [-]",
        positive()},
       {"propeller.rudder_kappa", "0.676",
-       "slipstream acceleration at the rudder kappa (Seiun Maru, capsize_physics.md 4.3) [-]",
+       "slipstream acceleration at the rudder kappa (Seiun Maru, docs/references/capsize_physics.md §4.3) [-]",
        number_in(0, 1, false, false)},
 
       {"forces.model", "nonlinear",

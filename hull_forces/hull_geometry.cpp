@@ -77,7 +77,7 @@ HullGeometry box_hull(const std::string& spec, int stations, int pps) {
   return g;
 }
 
-// Wigley: y = (B/2)(1 - xi^2)(1 - zeta^2) below the waterline (ship_physics.md 2.1), vertical sides
+// Wigley: y = (B/2)(1 - xi^2)(1 - zeta^2) below the waterline (docs/references/ship_physics.md §2.1), vertical sides
 // above it up to a flat deck at D. `modified` adds the Journee/Kashiwagi terms.
 HullGeometry wigley_hull(const std::string& spec, bool modified, int stations, int pps) {
   const std::string kind = modified ? "modified-wigley" : "wigley";

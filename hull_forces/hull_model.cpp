@@ -71,7 +71,7 @@ HullModel::HullModel(const Config& c)
   const double c33 = kRho * g0 * part.waterplane_area_m2;
   const double c44 = mass * g0 * part.gm_m;
   const double c55 = mass * g0 * part.gml_m;
-  // Heave and pitch: strip-theory wave damping at the natural frequencies (ship_physics.md 3.2),
+  // Heave and pitch: strip-theory wave damping at the natural frequencies (docs/references/ship_physics.md §3.2),
   // or the scenario's fractions of critical.
   const std::string hp_mode = c.str("ship.heave_pitch_damping");
   const bool ratios =
@@ -225,11 +225,11 @@ HullModel::HullModel(const Config& c)
   if (rudder_.area > 0 && rudder_.span <= 0) c.fail("rudder.span_m", "must be > 0");
 
   // The hull's lateral force acts at H, a fraction of the draft below the waterline
-  // (capsize_physics.md 3): z_H below G, so its roll moment about G is K = -z_H Y.
+  // (docs/references/capsize_physics.md §3): z_H below G, so its roll moment about G is K = -z_H Y.
   lateral_force_z_ = cg.z() - (1 - c.number("ship.lateral_force_depth")) * part.draft_m;
   orbital_velocity_ = c.str("forces.orbital_velocity") == "on";
 
-  // Water on deck (capsize_physics.md 6): on by default when the hull has a bulwark.
+  // Water on deck (docs/references/capsize_physics.md §6): on by default when the hull has a bulwark.
   const std::string wod = c.str("forces.water_on_deck");
   if (wod == "on" && !g.deck.has_bulwark()) {
     c.fail("forces.water_on_deck", "on needs a hull with a bulwark (hull-file keyword 'bulwark')");
@@ -254,7 +254,7 @@ HullModel::HullModel(const Config& c)
   manoeuvring_on_ = !(at_rest && user_.damping);
   thrust_ = resistance_factor_ * props_.service_speed * props_.service_speed;
   // Or a propeller at the revolutions of the self-propulsion point at the service speed
-  // (capsize_physics.md 4): thrust falls as the ship runs faster, and its slipstream feeds the
+  // (docs/references/capsize_physics.md §4): thrust falls as the ship runs faster, and its slipstream feeds the
   // rudder.
   // (A mesh hull has none unless the scenario names one: its thrust, if any, is a tow that balances
   // its resistance at the service speed.)
@@ -384,7 +384,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   // velocity (and the current) at the rudder (Umeda's surf-riding and broaching models). The
   // hull's manoeuvring forces take the orbital velocity at H in surge only: the wave's lateral
   // force on the hull, with its forward-speed part -U d/dx (m_y v_w), is the diffraction term
-  // (ship_physics.md 3.7); Clarke's Y_v (v - v_w) on top would count it twice.
+  // (docs/references/ship_physics.md §3.7); Clarke's Y_v (v - v_w) on top would count it twice.
   Vector6 nu_h = nu_r, nu_rud = nu_r;
   if (orbital_velocity_) {
     nu_h(0) = y(idx::u) - water_velocity(t, pose, R, 0.0, lateral_force_z_).x();
@@ -398,7 +398,7 @@ Vector6 HullModel::force(double t, const StateVector& y, Breakdown* breakdown) {
   }
   if (!linear_ && manoeuvring_on_) {
     // Forward-speed added-mass (Munk) terms in surge, heave and pitch, the part of
-    // -C_A(nu) nu (Fossen; capsize_physics.md 7) with no sway or yaw in it: Clarke's derivatives
+    // -C_A(nu) nu (Fossen; docs/references/capsize_physics.md §7) with no sway or yaw in it: Clarke's derivatives
     // already hold the sway-yaw part. Together they do no work: u X + w Z + q M = 0.
     const Matrix6& A = added_mass();  // instantaneous with forces.added_mass = immersion
     const double u = nu_r(0), w = nu_r(2), q = nu_r(4);

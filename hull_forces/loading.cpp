@@ -11,7 +11,7 @@
 namespace shipsim::hull {
 namespace {
 
-constexpr double kRho = 1025.0;  // wave::kWaterDensity; the project's default (ship_physics.md 1)
+constexpr double kRho = 1025.0;  // wave::kWaterDensity; the project's default (docs/references/ship_physics.md §1)
 
 // Set to something (an empty value means the default, as a key left out does).
 bool given(const Config& c, const std::string& key) { return c.is_set(key) && !c.str(key).empty(); }

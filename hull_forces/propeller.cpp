@@ -12,7 +12,7 @@ struct Term {
   int s, t, u, v;  // exponents of J, P/D, Ae/A0, Z
 };
 
-// capsize_physics.md 4.1, the 39 K_T and 47 K_Q terms as listed there (two independent listings
+// docs/references/capsize_physics.md §4.1, the 39 K_T and 47 K_Q terms as listed there (two independent listings
 // agree term by term); the unit test checks the note's verification values.
 constexpr Term kKt[] = {
     {+0.00880496, 0, 0, 0, 0}, {-0.204554, 1, 0, 0, 0}, {+0.166351, 0, 1, 0, 0},

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes fishing_vessel.hull: SYNTHETIC lines for the ITTC A-2 fishing vessel (a 135 GT Japanese
 purse seiner) with its published particulars (Lpp 34.5 m, B 7.60 m, D 3.07 m, T 2.65 m, Cb 0.597,
-LCB about 1.3 % Lpp aft of midship; ../../shared/reference/ship_physics.md, section 2.2). The real
+LCB about 1.3 % Lpp aft of midship; docs/references/ship_physics.md §2.2). The real
 body plan is not public; these lines only match those particulars. Run it again after editing the
 form parameters below; the shipsim hydrostatics tests check the particulars it produces.
 """
@@ -98,11 +98,11 @@ def main():
         f.write("rudder_z 1.3      # m above the baseline\n")
         f.write("bilge_keel_breadth 0.3\nbilge_keel_length 10.0\n")
         # What stands on the deck: the published A-2's bulwark and forecastle heights were not
-        # found (capsize_physics.md 5), so these are ESTIMATES, labelled as such in the file.
-        f.write("# ESTIMATES (capsize_physics.md 5: not found for the A-2): a 1.0 m bulwark (the\n"
+        # found (docs/references/capsize_physics.md §5), so these are ESTIMATES, labelled as such in the file.
+        f.write("# ESTIMATES (docs/references/capsize_physics.md §5: not found for the A-2): a 1.0 m bulwark (the\n"
                 "# usual minimum height on an exposed freeboard deck) from the transom to the\n"
                 "# forecastle, with the ICLL Reg. 24 freeing-port area per side for a well of\n"
-                "# l = 0.7 L = 24.15 m: 0.07 l = 1.69 m^2 (capsize_physics.md 6.4); a forecastle\n"
+                "# l = 0.7 L = 24.15 m: 0.07 l = 1.69 m^2 (docs/references/capsize_physics.md §6.4); a forecastle\n"
                 "# 0.2 L = 6.9 m long, 1.8 m high (a standard superstructure height for small ships).\n")
         f.write(f"bulwark 1.0 {0.07 * 0.7 * LPP:.2f}   # height above deck [m], freeing ports per side [m^2]\n")
         f.write(f"forecastle {0.2 * LPP:.1f} 1.8    # length aft from the bow, height above deck [m]\n")

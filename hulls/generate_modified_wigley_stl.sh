@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Writes hulls/modified_wigley.stl: the modified Wigley hull of Journee (1992) and Kashiwagi at the
-# size of the NSM benchmark model (ship_physics.md 2.1: L 2.0 m, B 0.3 m, T 0.125 m; vertical sides
+# size of the NSM benchmark model (docs/references/ship_physics.md §2.1: L 2.0 m, B 0.3 m, T 0.125 m; vertical sides
 # above the waterline to a flat deck at D 0.2 m), as a binary STL of the analytic form sampled at
 # 61 stations and 20 contour points a side (the mesh the simulator integrates over):
 #   hulls/generate_modified_wigley_stl.sh [BIN_DIR]

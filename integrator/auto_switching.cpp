@@ -8,7 +8,7 @@
 namespace shipsim::ode {
 namespace {
 
-// dopri5's counting of a stiffness test (integrators.md 4.1): hits accumulate until 6 clean
+// dopri5's counting of a stiffness test (docs/references/integrators.md §4.1): hits accumulate until 6 clean
 // steps in a row clear them, so a step size hovering at the boundary still adds up.
 void count(bool hit, int& hits, int& clean) {
   if (hit) {

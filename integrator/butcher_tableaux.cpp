@@ -51,7 +51,7 @@ std::vector<ButcherTableau> build() {
     m.source = "Kutta 1901";
     t.push_back(m);
   }
-  {  // Kutta-Merson 4(3) (integrators.md 2.1): b order 4, b_hat order 3; stages 2, 3 at c = 1/3.
+  {  // Kutta-Merson 4(3) (docs/references/integrators.md §2.1): b order 4, b_hat order 3; stages 2, 3 at c = 1/3.
     ButcherTableau m{.method = "merson", .id = "MERSON_5_4_3", .stages = 5, .order = 4,
                      .embedded_order = 3};
     m.A = {0, 0, 0, 0, 0,
@@ -66,10 +66,10 @@ std::vector<ButcherTableau> build() {
     m.stability_boundary = 3.5483;
     m.stiffness_threshold = 3.5;
     m.d2 = two_stage_d(5, 4, 0, m.c);
-    m.source = "Merson 1957; TNL-Project/TNL KuttaMerson.h (integrators.md 2.1)";
+    m.source = "Merson 1957; TNL-Project/TNL KuttaMerson.h (docs/references/integrators.md §2.1)";
     t.push_back(m);
   }
-  {  // Higham-Hall SC-stable 5(4), FSAL, c6 = c7 = 1 (integrators.md 2.2); paper threshold 4.0.
+  {  // Higham-Hall SC-stable 5(4), FSAL, c6 = c7 = 1 (docs/references/integrators.md §2.2); paper threshold 4.0.
     ButcherTableau m{.method = "higham-hall", .id = "HIGHAM_HALL_7_5_4", .stages = 7, .order = 5,
                      .embedded_order = 4, .fsal = true};
     m.A = {0, 0, 0, 0, 0, 0, 0,
@@ -86,7 +86,7 @@ std::vector<ButcherTableau> build() {
     m.stability_boundary = 4.394951;
     m.stiffness_threshold = 4.0;
     m.d2 = two_stage_d(7, 5, 0, m.c);
-    m.source = "Higham & Hall 1990; apache/commons-math HighamHall54Integrator (integrators.md 2.2)";
+    m.source = "Higham & Hall 1990; apache/commons-math HighamHall54Integrator (docs/references/integrators.md §2.2)";
     t.push_back(m);
   }
   {  // Dormand-Prince 5(4), FSAL; Hairer's stiffness threshold 3.25 and deTestSet's AD vector.
@@ -110,17 +110,17 @@ std::vector<ButcherTableau> build() {
     m.source = "Dormand & Prince 1980; Hairer dopri5.f; deTestSet cashkarp.f (AD)";
     t.push_back(m);
   }
-  {  // 2-stage Gauss-Legendre, order 4, A-stable, R(inf) = 1 (integrators.md 2.3).
+  {  // 2-stage Gauss-Legendre, order 4, A-stable, R(inf) = 1 (docs/references/integrators.md §2.3).
     ButcherTableau m{.method = "gauss-legendre-2", .id = "GAUSS_LEGENDRE_2_4_0", .stages = 2,
                      .order = 4};
     m.A = {0.25, 0.25 - s3 / 6, 0.25 + s3 / 6, 0.25};
     m.b = {0.5, 0.5};
     m.c = {0.5 - s3 / 6, 0.5 + s3 / 6};
     m.d2 = two_stage_d(2, 1, 0, m.c);
-    m.source = "Butcher 1964; OrdinaryDiffEq.jl GL4 (integrators.md 2.3)";
+    m.source = "Butcher 1964; OrdinaryDiffEq.jl GL4 (docs/references/integrators.md §2.3)";
     t.push_back(m);
   }
-  {  // Crouzeix/Norsett 3-stage DIRK, order 4, gamma = 1/2 + cos(pi/18)/sqrt(3) (integrators.md 2.4).
+  {  // Crouzeix/Norsett 3-stage DIRK, order 4, gamma = 1/2 + cos(pi/18)/sqrt(3) (docs/references/integrators.md §2.4).
     const double g = 0.5 + std::cos(3.14159265358979323846 / 18) / s3;
     const double dl = 1.0 / (6 * (2 * g - 1) * (2 * g - 1));
     ButcherTableau m{.method = "dirk3", .id = "CROUZEIX_NORSETT_3_4_0", .stages = 3, .order = 4};
@@ -128,10 +128,10 @@ std::vector<ButcherTableau> build() {
     m.b = {dl, 1 - 2 * dl, dl};
     m.c = {g, 0.5, 1 - g};
     m.d2 = two_stage_d(3, 0, 2, m.c);
-    m.source = "Crouzeix 1975, Norsett 1974; idaholab/moose AStableDirk4 (integrators.md 2.4)";
+    m.source = "Crouzeix 1975, Norsett 1974; idaholab/moose AStableDirk4 (docs/references/integrators.md §2.4)";
     t.push_back(m);
   }
-  {  // 3-stage Radau IIA, order 5, L-stable, stiffly accurate (integrators.md 2.5); the error
+  {  // 3-stage Radau IIA, order 5, L-stable, stiffly accurate (docs/references/integrators.md §2.5); the error
      // estimate is RADAU5's (third order).
     ButcherTableau m{.method = "radau-iia-3", .id = "RADAU_IIA_3_5_3", .stages = 3, .order = 5,
                      .embedded_order = 3};
@@ -141,11 +141,11 @@ std::vector<ButcherTableau> build() {
     m.b = {(16 - s6) / 36, (16 + s6) / 36, 1.0 / 9};
     m.c = {(4 - s6) / 10, (4 + s6) / 10, 1};
     m.d2 = two_stage_d(3, 2, 0, m.c);
-    m.source = "Ehle 1969; Hairer & Wanner RADAU5; scipy radau.py (integrators.md 2.5)";
+    m.source = "Ehle 1969; Hairer & Wanner RADAU5; scipy radau.py (docs/references/integrators.md §2.5)";
     t.push_back(m);
   }
   {  // Hairer-Wanner SDIRK4, gamma = 1/4, L-stable, stiffly accurate, embedded order 3
-     // (integrators.md 2.6). d2 is the paper's eq. 42 vector divided by 10 (integrators.md 3.4).
+     // (docs/references/integrators.md §2.6). d2 is the paper's eq. 42 vector divided by 10 (docs/references/integrators.md §3.4).
     ButcherTableau m{.method = "sdirk4", .id = "SDIRK_5_4_3", .stages = 5, .order = 4,
                      .embedded_order = 3};
     m.A = {0.25, 0, 0, 0, 0,
@@ -157,7 +157,7 @@ std::vector<ButcherTableau> build() {
     m.b_hat = {59.0 / 48, -17.0 / 96, 225.0 / 32, -85.0 / 12, 0};
     m.c = {0.25, 0.75, 11.0 / 20, 0.5, 1};
     m.d2 = {-0.054, 0.044, 0.01, 0.01, -0.01};
-    m.source = "Hairer & Wanner II, Table IV.6.5; OrdinaryDiffEq.jl Hairer4 (integrators.md 2.6)";
+    m.source = "Hairer & Wanner II, Table IV.6.5; OrdinaryDiffEq.jl Hairer4 (docs/references/integrators.md §2.6)";
     t.push_back(m);
   }
   return t;

@@ -8,7 +8,7 @@
 namespace shipsim::ode {
 namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-// RADAU5's real eigenvalue of A^-1 and error weights (integrators.md 2.5; scipy radau.py).
+// RADAU5's real eigenvalue of A^-1 and error weights (docs/references/integrators.md §2.5; scipy radau.py).
 const double kMuReal = 3.0 + std::cbrt(9.0) - std::cbrt(3.0);
 const double kS6 = std::sqrt(6.0);
 const double kRadauE[3] = {(-13 - 7 * kS6) / 3, (-13 + 7 * kS6) / 3, -1.0 / 3};
@@ -135,7 +135,7 @@ const Eigen::PartialPivLU<Mat>& ImplicitRungeKutta::lu_for(double h, double gamm
   return lu_diag_[k];
 }
 
-// Hairer's stopping rule on the Newton updates (RADAU5; integrators.md 4.2): with
+// Hairer's stopping rule on the Newton updates (RADAU5; docs/references/integrators.md §4.2): with
 // theta = |dZ_k| / |dZ_k-1| and eta = theta / (1 - theta), stop when eta |dZ_k| <= kappa; give up
 // when theta >= 1 or when theta^(kmax - k) / (1 - theta) |dZ_k| > kappa predicts no convergence.
 ImplicitRungeKutta::Newton ImplicitRungeKutta::converged(int k, double dnorm, double& dnorm_prev,

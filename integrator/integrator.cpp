@@ -176,7 +176,7 @@ bool Integrator::do_advance(double t_out, const StopCondition& stop) {
     return true;
   }
   // Adaptive: PI control as in Hairer's dopri5.f (beta = 0.04, exponent 1/q - 0.75 beta), which
-  // keeps the Higham-Hall pair SC-stable on its whole boundary (integrators.md 3.5).
+  // keeps the Higham-Hall pair SC-stable on its whole boundary (docs/references/integrators.md §3.5).
   const double beta = 0.04, safety = 0.9;
   const double h_min = 1e-12 * std::max(1.0, std::abs(t_out));
   while (t_ < t_out) {

@@ -17,7 +17,7 @@ RosenbrockTableau with_exact_order3_weights(RosenbrockTableau r) {
       C(i, j) = r.C(i, j);
       a(i, j) = r.A(i, j);
     }
-  // Classical form (integrators.md 1): Gamma^-1 = diag(1/gamma) - C, alpha = a Gamma, b = Gamma^T m.
+  // Classical form (docs/references/integrators.md §1): Gamma^-1 = diag(1/gamma) - C, alpha = a Gamma, b = Gamma^T m.
   Mat gamma_inv = -C;
   gamma_inv.diagonal().array() += 1.0 / r.gamma;
   const Mat G = gamma_inv.inverse();
@@ -56,7 +56,7 @@ namespace {
 
 std::vector<RosenbrockTableau> build() {
   std::vector<RosenbrockTableau> t;
-  {  // Kaps-Rentrop GRK4T (Hairer-Wanner ROS4; integrators.md 2.8.1): order 4(3), A(89.3 deg),
+  {  // Kaps-Rentrop GRK4T (Hairer-Wanner ROS4; docs/references/integrators.md §2.8.1): order 4(3), A(89.3 deg),
      // |R(inf)| = 0.454 -- the method the paper describes.
     RosenbrockTableau r{.method = "kaps-rentrop", .id = "GRK4T_4_4_3", .stages = 4, .order = 4,
                         .embedded_order = 3, .gamma = 0.231};
@@ -70,11 +70,11 @@ std::vector<RosenbrockTableau> build() {
     r.e = {2.302155402932996, 3.073634485392623, -0.8732808018045032, -1.282612945269037};
     r.alpha = {0, 0.462, 0.8802083333333334, 0.8802083333333334};
     r.d = {0.231, -0.03962966775244303, 0.5507789395789127, -0.05535098457052764};
-    r.source = "Kaps & Rentrop 1979; Hairer & Wanner ros4.f GRK4T (integrators.md 2.8.1)";
+    r.source = "Kaps & Rentrop 1979; Hairer & Wanner ros4.f GRK4T (docs/references/integrators.md §2.8.1)";
     t.push_back(r);
   }
   {  // The coefficients printed in the paper (eqs. 33-37). Internally consistent but third order:
-     // the order-4 condition of tree [[t,t]] fails by -0.0145 (integrators.md 3.2). No estimate.
+     // the order-4 condition of tree [[t,t]] fails by -0.0145 (docs/references/integrators.md §3.2). No estimate.
     RosenbrockTableau r{.method = "kaps-rentrop-paper", .id = "YEAK_MAIMUN_KR_4_3_0", .stages = 4,
                         .order = 3, .embedded_order = 0, .gamma = 0.231};
     const double a31 = 6.345080376, a32 = 8.508038521;
@@ -88,7 +88,7 @@ std::vector<RosenbrockTableau> build() {
     const double g = 0.231;
     r.d = {g, -0.270629667 + g, 1.003223868 - 0.863004681 + g,
            0.777813216 - 0.772055131 - 0.256462119 + g};
-    r.source = "Yeak & Maimun, eqs. 33-37 (integrators.md 3.2); m, alpha_i, gamma_i re-solved to "
+    r.source = "Yeak & Maimun, eqs. 33-37 (docs/references/integrators.md §3.2); m, alpha_i, gamma_i re-solved to "
                "16 digits from the printed a, c";
     // The 10 printed digits leave the conditions of orders 1-3 unmet by up to 2e-8, a floor of
     // ~3e-10 in the global error (Prothero-Robinson, T = 10). Re-solved from the printed a and c
@@ -163,7 +163,7 @@ bool Rosenbrock::do_step(double t, const Vec& y, double h, Vec& y_new, Vec& err)
 
 namespace {
 // Scraton's y1 weights on z0..z3, repaired. The printed 10 digits leave R(z) - e^z = 5.7e-11 z +
-// 3.4e-11 z^2 + ... (integrators.md 3.3): a consistency defect, a floor of ~4e-11 in the global
+// 3.4e-11 z^2 + ... (docs/references/integrators.md §3.3): a consistency defect, a floor of ~4e-11 in the global
 // error. On y' = lambda y each z_i is a power series in z = h lambda that does not depend on the
 // weights, so R(z) = 1 + sum w_i Z_i(z) is linear in w: the smallest change of the printed w that
 // makes the z, z^2, z^3 terms exact (orders 1 and 2 have one tree each, so this makes them exact on
@@ -266,7 +266,7 @@ void register_rosenbrock_methods(std::vector<MethodEntry>& out) {
     const RosenbrockTableau* p = &r;
     out.push_back({r.method, r.id + ": " + r.source, [p] { return std::make_unique<Rosenbrock>(*p); }});
   }
-  out.push_back({"scraton", "SCRATON_A1_3_3: Scraton 1989, paper eqs. 31-32 (integrators.md 2.7)",
+  out.push_back({"scraton", "SCRATON_A1_3_3: Scraton 1989, paper eqs. 31-32 (docs/references/integrators.md §2.7)",
                  [] { return std::make_unique<Scraton>(); }});
 }
 

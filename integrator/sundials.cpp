@@ -5,7 +5,7 @@
 // statistics count every evaluation, including the difference Jacobian's single batched call.
 #include "shipsim/sundials_integrator.hpp"
 
-// arkode_butcher.h uses FILE without including <cstdio> (lcm.md 3.2).
+// arkode_butcher.h uses FILE without including <cstdio> (docs/references/lcm.md §3.2).
 #include <cstdio>
 #include <cstdlib>
 
@@ -259,7 +259,7 @@ void setup(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string(what) + " failed (flag " + std::to_string(flag) + ")");
 }
 
-constexpr long kMaxSteps = 100000000;  // the default 500 would stop long runs (lcm.md 3.2)
+constexpr long kMaxSteps = 100000000;  // the default 500 would stop long runs (docs/references/lcm.md §3.2)
 
 // ---------------------------------------------------------------------------------------------
 class Cvode final : public SundialsIntegrator {

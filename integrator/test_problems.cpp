@@ -87,12 +87,12 @@ class VanDerPol final : public PointwiseProblem {
   Vec initial_state() const override { return vec({2.0, 0.0}); }
   double t_end() const override { return 2000.0; }
   std::optional<Vec> reference(double t) const override {
-    // VDPOLM, RADAU at tol 1.1e-18 (integrators.md 5).
+    // VDPOLM, RADAU at tol 1.1e-18 (docs/references/integrators.md §5).
     if (mu_ == 1000.0 && t == 2000.0) return vec({0.1706167732170469e1, -0.8928097010248125e-3});
     return std::nullopt;
   }
   std::string reference_source() const override {
-    return "Test Set VDPOLM (mu = 1000, t = 2000), integrators.md 5";
+    return "Test Set VDPOLM (mu = 1000, t = 2000), docs/references/integrators.md §5";
   }
   void jacobian(double, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override {
     J << 0.0, 1.0, -2.0 * mu_ * y(0) * y(1) - 1.0, mu_ * (1.0 - y(0) * y(0));
@@ -122,7 +122,7 @@ class Hires final : public PointwiseProblem {
                 0.2849998395185769e-2, 0.2850001604814231e-2});
   }
   std::string reference_source() const override {
-    return "Test Set HIRES (RADAU5, tol 1.1e-18), integrators.md 5";
+    return "Test Set HIRES (RADAU5, tol 1.1e-18), docs/references/integrators.md §5";
   }
   void jacobian(double, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override {
     J.setZero();
@@ -162,7 +162,7 @@ class Orego final : public PointwiseProblem {
     return vec({0.1000814870318523e1, 0.1228178521549917e4, 0.1320554942846706e3});
   }
   std::string reference_source() const override {
-    return "Test Set OREGO (RADAU, tol 1.1e-18), integrators.md 5";
+    return "Test Set OREGO (RADAU, tol 1.1e-18), docs/references/integrators.md §5";
   }
   void jacobian(double, const Eigen::Ref<const Vec>& y, Eigen::Ref<Mat> J) override {
     J << s_ * (1.0 - 2.0 * q_ * y(0) - y(1)), s_ * (1.0 - y(0)), 0.0,
@@ -282,7 +282,7 @@ class Arenstorf final : public PointwiseProblem {
 // 1-DOF nonlinear roll in beam seas, state (phi, p = phi'):
 //   (I44 + A44) phi'' + B1 phi' + B2 phi'|phi'| + Delta GZ(phi) = M0 cos(omega t),
 //   GZ(phi) = GM phi (1 - (phi/phi_v)^2)   (cubic: vanishes at +-phi_v, maximum at phi_v/sqrt 3).
-// Vessel: the ITTC A-2 fishing vessel's particulars (ship_physics.md 2.2: Lpp 34.5 m, B 7.60 m,
+// Vessel: the ITTC A-2 fishing vessel's particulars (docs/references/ship_physics.md §2.2: Lpp 34.5 m, B 7.60 m,
 // T 2.65 m, Cb 0.597, GM 1.00 m, roll period 7.4 s), so Delta = rho g Cb L B T = 4.171e6 N and
 // I44 + A44 = Delta GM (T_phi / 2 pi)^2 = 5.786e6 kg m^2 (the added inertia is inside the measured
 // period). Damping: B1 from a linear damping ratio zeta (default 0.03), B2 = 1e6 N m s^2 (as much

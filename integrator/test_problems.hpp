@@ -1,5 +1,5 @@
 // The standard ODE test problems, as batched Problems with initial values, end times, analytic
-// Jacobians and exact or reference end values (../shared/reference/integrators.md section 5), plus
+// Jacobians and exact or reference end values (docs/references/integrators.md §5), plus
 // a 1-DOF nonlinear ship-roll equation. For tests, the shipsim-ode tool and benchmarks; no LCM.
 #pragma once
 

@@ -52,7 +52,7 @@ int group_of(int i) {
 }
 bool is_position(int i) { return i < idx::nu; }
 
-// The radius R of a method's real stability interval [-R, 0] (../shared/reference/integrators.md:
+// The radius R of a method's real stability interval [-R, 0] (docs/references/integrators.md §0:
 // rk4 and dopri5 from their stability polynomials, Merson table row 1, Higham-Hall section 2.2);
 // 0 for the implicit A-stable methods and those without one. auto steps with its explicit
 // method while the ship is not stiff (higham-hall, or E of auto:E/I), so that method's bound.

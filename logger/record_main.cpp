@@ -1,7 +1,7 @@
 // shipsim-record: records every message on an LCM URL into an .lcmlog without losing any on a busy
 // machine. lcm-logger 1.3.1 subscribes with a 31-message queue that drops the newest message when
 // full and writes on its receiving thread, so a few milliseconds of disk stall lose messages
-// (reference/lcm.md 1.5; issue 14 measured 49 lost over 15 loaded runs). Here the subscription queue
+// (docs/references/lcm.md §1.5; issue 14 measured 49 lost over 15 loaded runs). Here the subscription queue
 // is unbounded (capacity 0, lcm.h), the socket buffer is as large as the kernel allows
 // (recv_buf_size), and writing happens on a thread of its own (recorder.hpp).
 #include <algorithm>

@@ -121,6 +121,10 @@ shipsim_unit_test(realtime_pacer_test unit/realtime_pacer_test.cpp)
 target_link_libraries(realtime_pacer_test PRIVATE shipsim_integrator)
 
 # docs/SCENARIO_KEYS.md is generated from the schema; it must match the programs.
+# Every citation resolves inside the repository: no ../shared, every docs/references file and
+# section that is cited exists, no bare reference names, no *.md path that is not there.
+add_test(NAME references_resolve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_references.sh ${PROJECT_SOURCE_DIR})
+
 add_test(NAME scenario_keys_doc_is_current
   COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/generate-key-reference ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md && diff -u ${PROJECT_SOURCE_DIR}/docs/SCENARIO_KEYS.md ${CMAKE_CURRENT_BINARY_DIR}/SCENARIO_KEYS.md")
 

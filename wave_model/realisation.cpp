@@ -23,7 +23,7 @@ Cos2sSampler::Cos2sSampler(double s) {
   // 4096 panels over [-pi, pi]: even at s = 1000 the spread sqrt(2/s) spans 30 panels.
   auto table = std::make_shared<Table>(Table{detail::CumulativeTable(
       [s](double x) { return std::pow(std::cos(0.5 * x), 2.0 * s); }, -kPi, kPi, 4096)});
-  // Always-on check: the quadrature and G(s) of ship_physics.md 3.8 must agree that int D = 1
+  // Always-on check: the quadrature and G(s) of docs/references/ship_physics.md §3.8 must agree that int D = 1
   // (to 1e-6: for s << 1 the end points, where D ~ (pi - |x|)^{2s}, limit the quadrature).
   const double norm = table->cdf.total() * cos2s_normalisation(s);
   if (!(std::abs(norm - 1.0) < 1e-6)) {

@@ -1,4 +1,4 @@
-// Interval estimates for a campaign's conditions (../shared/reference/capsize_physics.md §8).
+// Interval estimates for a campaign's conditions (docs/references/capsize_physics.md §8).
 #pragma once
 
 #include <cstdint>

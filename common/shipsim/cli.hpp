@@ -39,7 +39,7 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
 
 // The force bus's URL derived from the main bus's (docs/PROTOCOL.md, "Two buses"): a udpm URL with
 // an explicit port P gets the same group and options on port P + 1 (LCM 1.3.1 separates traffic by
-// port only, reference/lcm.md 1.11). Any other URL (empty = LCM's default, memq://, a udpm URL
+// port only, docs/references/lcm.md §1.11). Any other URL (empty = LCM's default, memq://, a udpm URL
 // without a port, or port 65535) gives itself back: one bus carries everything.
 std::string force_bus_url(const std::string& main_url);
 

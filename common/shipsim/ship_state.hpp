@@ -1,4 +1,4 @@
-// The state vector and the frames (../shared/DESIGN.md, "Conventions"): earth NED, body x forward,
+// The state vector and the frames (docs/references/architecture.md §4, "Conventions"): earth NED, body x forward,
 // y starboard, z down at G; Euler ZYX (psi, theta, phi); roll positive starboard down.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Wave diffraction force by the low-encounter-frequency slender-body model (Ohkusu 1986; Umeda
-// 1999; ../shared/reference/ship_physics.md section 3.7): the lateral force per unit length is the
+// 1999; docs/references/ship_physics.md §3.7): the lateral force per unit length is the
 // momentum of the zero-frequency sway added mass m_y(x) carried by the incident lateral particle
 // velocity v_w at the section's mean depth, followed along the flow past the section,
 //   f_y(x, t) = (d/dt - U d/dx) [ m_y(x) v_w(x, t) ],

@@ -1,5 +1,5 @@
 // Added mass and strip wave damping that follow the instantaneous immersion of each section
-// (issue 12 item 4; Lewis sections as in strip_theory.hpp, ship_physics.md 3.2). Each section's
+// (issue 12 item 4; Lewis sections as in strip_theory.hpp, docs/references/ship_physics.md §3.2). Each section's
 // sway and heave added mass, immersed area and heave wave damping are tabulated over its local
 // draft at construction and interpolated per evaluation (cubic Hermite, C1); a smoothstep fades
 // a section's values to zero over its last few decimetres of draft, so they vanish as it leaves

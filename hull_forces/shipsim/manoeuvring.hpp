@@ -8,7 +8,7 @@
 namespace shipsim::hull {
 
 // Clarke, Gedling & Hine (1983) linear velocity derivatives, non-dimensional in the prime system
-// (ship_physics.md section 3.4): Y'v, Y'r, N'v, N'r.
+// (docs/references/ship_physics.md §3.4): Y'v, Y'r, N'v, N'r.
 struct ClarkeDerivatives {
   double yv = 0, yr = 0, nv = 0, nr = 0;            // velocity derivatives
   double yvdot = 0, yrdot = 0, nvdot = 0, nrdot = 0;  // acceleration derivatives (for reference)
@@ -43,12 +43,12 @@ struct Rudder {
 };
 
 // Rudder force and moment about G for rudder angle delta (positive turns the ship to starboard:
-// the rudder pushes the stern to port) at body relative velocities nu_r (ship_physics.md 3.5):
+// the rudder pushes the stern to port) at body relative velocities nu_r (docs/references/ship_physics.md §3.5):
 // alpha_R = delta + atan2(v_R, u_R), F_N = (1/2) rho A U_R^2 f_alpha sin alpha_R,
 // X = -F_N sin delta, Y = -F_N cos delta, applied at the rudder's centre of pressure.
 Vector6 rudder_force(const Rudder& rudder, const Vector6& nu_r, double delta, double rho);
 // The same with the axial inflow speed at the rudder given (e.g. wake and propeller slipstream,
-// capsize_physics.md 4.3) instead of nu_r(0).
+// docs/references/capsize_physics.md §4.3) instead of nu_r(0).
 Vector6 rudder_force(const Rudder& rudder, const Vector6& nu_r, double delta, double rho,
                      double axial_inflow);
 

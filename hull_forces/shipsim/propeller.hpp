@@ -1,4 +1,4 @@
-// A fixed-pitch propeller at constant revolutions (capsize_physics.md section 4): Wageningen
+// A fixed-pitch propeller at constant revolutions (docs/references/capsize_physics.md §4): Wageningen
 // B-series open-water thrust, a wake fraction and a thrust deduction, and the slipstream it
 // sends onto the rudder.
 #pragma once
@@ -6,7 +6,7 @@
 namespace shipsim::hull {
 
 // Open-water thrust and torque coefficients of the Wageningen B-series (Oosterveld & van
-// Oossanen 1975, Rn = 2e6; capsize_physics.md 4.1): K_T, K_Q = sum C J^s (P/D)^t (Ae/A0)^u Z^v.
+// Oossanen 1975, Rn = 2e6; docs/references/capsize_physics.md §4.1): K_T, K_Q = sum C J^s (P/D)^t (Ae/A0)^u Z^v.
 struct BSeriesPropeller {
   double pitch_ratio = 1.0;        // P/D, valid 0.5 to 1.4
   double blade_area_ratio = 0.55;  // Ae/A0, valid 0.30 to 1.05
@@ -24,7 +24,7 @@ struct Propeller {
   double thrust_deduction = 0;  // t
   double revs = 0;             // n [1/s], held constant
   // Rudder inflow in the slipstream (MMG standard, Yasukawa & Yoshimura 2015, eq. 25;
-  // capsize_physics.md 4.3): epsilon = (1 - w_R)/(1 - w_P), kappa, eta = D / rudder span.
+  // docs/references/capsize_physics.md §4.3): epsilon = (1 - w_R)/(1 - w_P), kappa, eta = D / rudder span.
   double epsilon = 1, kappa = 0.5, eta = 1;
 
   // Advance ratio J = u (1 - w) / (n D) at the inflow speed u, kept in [0, the zero-thrust J]

@@ -1,5 +1,5 @@
 // Two-dimensional radiation by one ship section in deep water: Frank's close-fit method
-// (ship_physics.md section 3.2): constant-strength pulsating-source panels on the immersed half
+// (docs/references/ship_physics.md §3.2): constant-strength pulsating-source panels on the immersed half
 // contour and its mirror image, the free-surface Green function with its wave integral in closed
 // form through the complex exponential integral, collocation of the body condition at the panel
 // mid-points. Heave (symmetric), and sway and roll (antisymmetric: one matrix, two right-hand

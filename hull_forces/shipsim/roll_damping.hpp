@@ -1,5 +1,5 @@
 // Roll damping estimated by Ikeda's simplified method (Kawahara, Maekawa & Ikeda 2009/2011;
-// ../shared/reference/ship_physics.md section 3.3): friction, wave, eddy and bilge-keel
+// docs/references/ship_physics.md §3.3): friction, wave, eddy and bilge-keel
 // components from regression formulas in the hull's main particulars, with Ikeda's forward-speed
 // corrections and hull-lift component; and the fit of the amplitude-dependent equivalent damping
 // to the linear + quadratic form K = -(B1 p + B2 p|p|) the force model uses.

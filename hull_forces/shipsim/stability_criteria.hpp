@@ -1,5 +1,5 @@
 // The IMO 2008 Intact Stability Code general criteria (resolution MSC.267(85), Part A 2.2;
-// capsize_physics.md 1.1) evaluated on a calm-water GZ curve.
+// docs/references/capsize_physics.md §1.1) evaluated on a calm-water GZ curve.
 #pragma once
 
 #include <functional>

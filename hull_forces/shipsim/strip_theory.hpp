@@ -1,4 +1,4 @@
-// Strip-theory radiation coefficients from Lewis sections (ship_physics.md section 3.2): the
+// Strip-theory radiation coefficients from Lewis sections (docs/references/ship_physics.md §3.2): the
 // zero-frequency sway and infinite-frequency heave sectional added masses, integrated over the length
 // into a 6x6 added-mass matrix about G.
 #pragma once

@@ -1,5 +1,5 @@
-// Water shipped on deck: a lumped well inside the bulwark (../shared/reference/capsize_physics.md
-// 6; Vassalos et al. 1997 as used by Jankowski & Laskowski 2006). One well between the bulwark's
+// Water shipped on deck: a lumped well inside the bulwark (docs/references/capsize_physics.md
+// §6; Vassalos et al. 1997 as used by Jankowski & Laskowski 2006). One well between the bulwark's
 // ends, both sides; its volume V is a state variable (idx::deck_water) with
 //   dV/dt = sum over the bulwark of weir flows (6.2) - orifice outflow through the freeing ports
 //   (non-return flaps),

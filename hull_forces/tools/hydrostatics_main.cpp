@@ -6,7 +6,7 @@
 //     [--stations N] [--points-per-side N] [--write-stl FILE] [--json]
 //   shipsim-hydrostatics --config SCENARIO [the options above override the scenario]
 // SPEC may be an STL mesh (shipsim/mesh_hull.hpp); the IMO 2008 IS Code general criteria
-// (capsize_physics.md 1.1) are evaluated on a 1-degree GZ curve to 90 degrees.
+// (docs/references/capsize_physics.md §1.1) are evaluated on a 1-degree GZ curve to 90 degrees.
 #include <cmath>
 #include <cstdio>
 #include <iostream>

@@ -5,7 +5,7 @@
 // `auto:dopri5/kaps-rentrop`.
 //
 // Explicit -> implicit: the chosen test(s) flag auto_persistence accepted steps without 6 clean
-// ones between (dopri5's counting, integrators.md 4.1). In adaptive mode test (a) is the
+// ones between (dopri5's counting, docs/references/integrators.md §4.1). In adaptive mode test (a) is the
 // step-size comparison: a step limited by stability sits at h|lambda| ~ the real stability
 // boundary (4.395 for higham-hall), above the threshold (4.0), while an accuracy-limited one sits
 // below it. In fixed-step mode a step beyond the boundary itself amplifies the stiff mode and

@@ -1,6 +1,6 @@
 // One registry of Runge-Kutta coefficient sets (the single source of truth), named as ARKODE does
 // (NAME_s_p_q: stages, order, embedded order) and by the stable kebab-case method name.
-// Coefficients and their verification: ../shared/reference/integrators.md, section 2.
+// Coefficients and their verification: docs/references/integrators.md §2.
 #pragma once
 
 #include <string>

@@ -1,7 +1,7 @@
 // Explicit Runge-Kutta methods driven by a tableau of the registry (rk4, merson, higham-hall,
 // dopri5). Each stage depends on the previous one, so a stage is one batch of one state.
 // For methods with two stages at c = 1 (Higham-Hall, DOPRI5) the dominant eigenvalue is estimated
-// for free from them (paper eq. 43; integrators.md 4.1).
+// for free from them (paper eq. 43; docs/references/integrators.md §4.1).
 #pragma once
 
 #include "shipsim/butcher_tableau.hpp"

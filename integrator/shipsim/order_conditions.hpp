@@ -2,7 +2,7 @@
 // for a tree t, the elementary weight b^T Phi(t) must equal 1 / gamma(t) up to the method's order.
 // Runge-Kutta: Phi(leaf) = 1, Phi([t1..tm]) = prod_k A Phi(t_k). Rosenbrock (classical form
 // alpha, Gamma, b): beta = alpha + Gamma at vertices with one son, alpha at vertices with more
-// (integrators.md section 1).
+// (docs/references/integrators.md §1).
 #pragma once
 
 #include <string>

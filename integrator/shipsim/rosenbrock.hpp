@@ -1,6 +1,6 @@
 // Linearly implicit methods: 4-stage Rosenbrock methods in the Hairer-Wanner u-form (the paper's
 // eq. 24), Kaps-Rentrop GRK4T (`kaps-rentrop`) and the coefficients printed in the paper
-// (`kaps-rentrop-paper`, third order: integrators.md 3.2), and Scraton's L-stable "A1" (`scraton`,
+// (`kaps-rentrop-paper`, third order: docs/references/integrators.md §3.2), and Scraton's L-stable "A1" (`scraton`,
 // paper eqs. 31-32). They need the exact Jacobian and df/dt every step: forward differences of all
 // columns in one batch.
 #pragma once
@@ -53,7 +53,7 @@ class Rosenbrock final : public JacobianIntegrator {
 
 // Scraton (1989) type A1 as printed in the paper. It is written for autonomous systems, so time
 // enters by autonomisation: the system is extended with t' = 1 and the Jacobian with df/dt, which
-// makes the printed method exact for the extended system (integrators.md 2.7). The error
+// makes the printed method exact for the extended system (docs/references/integrators.md §2.7). The error
 // estimate E is filtered by W^-1 (E alone grows like 0.018 |h lambda| on stiff modes, 3.3).
 class Scraton final : public JacobianIntegrator {
  public:

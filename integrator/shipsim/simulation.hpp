@@ -1,4 +1,4 @@
-// The lock-step run (../shared/DESIGN.md, "Lock-step protocol"), the same whatever carries the
+// The lock-step run (docs/references/architecture.md §2, "Lock-step protocol"), the same whatever carries the
 // messages: at each control instant t_k = t0 + k dt the state goes out, the rudder command comes
 // back, and the integrator advances to t_(k+1) with the command held. Capsize is declared when |roll|
 // exceeds the configured angle, located between the two steps that bracket it.

@@ -1,6 +1,6 @@
 // The study's tables, its comparison with the paper's findings, and its figures. Every sentence
 // that states a result is computed here from the runs; the paper's numbers are quoted from
-// ../shared/reference/yeak-maimun-integration-stiffness.md (section 6, Tables 1 and 2).
+// docs/references/paper.md (§6, Tables 1 and 2).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // an .lcmlog (LCM's own event-log format, lcm_eventlog_*, readable by lcm-logplayer and every LCM
 // tool) by a writer thread of its own, so a slow or stalled disk never delays reception. The
 // hand-over queue is unbounded: on a busy machine it grows instead of dropping (lcm-logger 1.3.1
-// drops the newest message once its 31-message subscription queue is full, reference/lcm.md 1.5).
+// drops the newest message once its 31-message subscription queue is full, docs/references/lcm.md §1.5).
 // No network here: the tool (record_main.cpp) feeds it from an LCM subscription.
 #pragma once
 

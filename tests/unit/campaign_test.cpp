@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Independent of Boost.Math: the binomial and Poisson CDFs summed term by term in log space, and
-// the bounds found by bisection on them (capsize_physics.md §8.1: P(X >= k | p_L) = alpha/2,
+// the bounds found by bisection on them (docs/references/capsize_physics.md §8.1: P(X >= k | p_L) = alpha/2,
 // P(X <= k | p_U) = alpha/2; §8.2 likewise for the Poisson mean).
 double binomial_cdf(int n, int k, double p) {  // P(X <= k)
   double s = 0;
@@ -85,7 +85,7 @@ TEST(CampaignStatistics, ClopperPearsonMatchesBisectionOnTheBinomialCdf) {
 }
 
 TEST(CampaignStatistics, ClopperPearsonReferenceTable) {
-  // capsize_physics.md §8.1, 6 digits.
+  // docs/references/capsize_physics.md §8.1, 6 digits.
   EXPECT_NEAR(clopper_pearson(10, 0).upper, 0.308497, 1e-6);
   EXPECT_NEAR(clopper_pearson(10, 5).lower, 0.187086, 1e-6);
   EXPECT_NEAR(clopper_pearson(10, 5).upper, 0.812914, 1e-6);
@@ -108,7 +108,7 @@ TEST(CampaignStatistics, PoissonMatchesBisectionAndTheReference) {
     EXPECT_NEAR(mu.lower, lo, 1e-9) << k;
     EXPECT_NEAR(mu.upper, hi, 1e-9) << k;
   }
-  // capsize_physics.md §8.2.
+  // docs/references/capsize_physics.md §8.2.
   EXPECT_NEAR(poisson_mean(0).upper, 3.68888, 1e-5);
   EXPECT_NEAR(poisson_mean(1).lower, 0.025318, 1e-6);
   EXPECT_NEAR(poisson_mean(1).upper, 5.57164, 1e-5);

@@ -1,5 +1,5 @@
 // The couplings capsize in following and quartering seas needs (issue 12;
-// ../shared/reference/capsize_physics.md): the roll moment of the hull's lateral force (heel in a
+// docs/references/capsize_physics.md): the roll moment of the hull's lateral force (heel in a
 // turn), the wave's orbital velocity at the rudder, and the propeller (Wageningen B-series at
 // constant revolutions, its slipstream on the rudder).
 #include <gtest/gtest.h>
@@ -40,7 +40,7 @@ StateVector at_rest(const HullModel& m, double u) {
 }
 }  // namespace
 
-// capsize_physics.md 4.1 verification table (both coefficient listings, 6 digits).
+// docs/references/capsize_physics.md §4.1 verification table (both coefficient listings, 6 digits).
 TEST(Propeller, BSeriesMatchesTheReferenceValues) {
   BSeriesPropeller b455{1.0, 0.55, 4};
   EXPECT_NEAR(b455.kt(0.0), 0.42425, 1e-5);
@@ -88,7 +88,7 @@ TEST(Propeller, SlipstreamFollowsMomentumTheory) {
   EXPECT_LT(p.hull_thrust(7.0, 1025.0), p.hull_thrust(6.0, 1025.0));
 }
 
-// capsize_physics.md 2: in a steady turn the hull's lateral force, acting below G, heels the
+// docs/references/capsize_physics.md §2: in a steady turn the hull's lateral force, acting below G, heels the
 // ship outward; tan phi = V^2 (KG - KH) / (g R GM), the classic form with KH = d/2 overstating
 // the lever of published 4-DOF data by 20-28 %. Before issue 12 the hull force had no roll moment
 // and the ship heeled 0.07 deg inward (the rudder's moment alone).
@@ -262,7 +262,7 @@ TEST(CapsizePhysics, FollowingSeaSurgeGainIsSmallerAtConstantRevolutions) {
   EXPECT_LT(mean_gain[0], mean_gain[1]);
 }
 
-// Forward-speed radiation terms (capsize_physics.md 7): the Munk pitch moment (A33 - A11) u w
+// Forward-speed radiation terms (docs/references/capsize_physics.md §7): the Munk pitch moment (A33 - A11) u w
 // with its surge and heave companions, which together do no work, and strip theory's heave-pitch
 // coupling damping; none of it in sway or yaw (Clarke's derivatives hold those).
 TEST(CapsizePhysics, MunkTermsDoNoWorkAndHeavePitchCouplingIsApplied) {

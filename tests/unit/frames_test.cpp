@@ -1,4 +1,4 @@
-// The frame conventions of DESIGN.md: NED earth axes, body x forward, y starboard, z down,
+// The frame conventions of docs/references/architecture.md §4: NED earth axes, body x forward, y starboard, z down,
 // Euler ZYX; roll positive starboard down.
 #include <gtest/gtest.h>
 

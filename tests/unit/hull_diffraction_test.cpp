@@ -1,4 +1,4 @@
-// Low-encounter-frequency diffraction (ship_physics.md 3.7) on the default ship: in phase with
+// Low-encounter-frequency diffraction (docs/references/ship_physics.md §3.7) on the default ship: in phase with
 // the incident-wave lateral force and in the ratio A22 / (rho V) of the long-wave limit; vanishing
 // like k relative to the Froude-Krylov heave force as the wave lengthens; zero in head and
 // following seas; linear in the amplitude and additive over components; equal to a direct

@@ -91,7 +91,7 @@ TEST(Rudder, PositiveAngleTurnsToStarboard) {
 }
 
 TEST(Manoeuvring, ClarkeDerivativesForTheS175MatchTheReference) {
-  // ship_physics.md 3.4: L 175, B 25.4, T 9.5, Cb 0.57.
+  // docs/references/ship_physics.md §3.4: L 175, B 25.4, T 9.5, Cb 0.57.
   const ClarkeDerivatives d = clarke_derivatives(175, 25.4, 9.5, 0.57);
   EXPECT_NEAR(d.yvdot, -1.0521e-2, 1e-6);
   EXPECT_NEAR(d.yrdot, -6.819e-4, 1e-7);

@@ -1,6 +1,6 @@
 // The paper's linear model (eqs. 16-17, forces.model = linear) on the whole ship in process: a
 // free roll decay has the analytic damped period 2 pi / (omega_n sqrt(1 - zeta^2)) and the
-// logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) (ship_physics.md 4.1 (d)); the default
+// logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) (docs/references/ship_physics.md §4.1 (d)); the default
 // restoring matrix is the hydrostatic one (c44 = rho g V GM); the linear model's wave force is
 // linear in the amplitude.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Two-dimensional radiation (Frank close-fit, ship_physics.md 3.2) against independent numbers:
+// Two-dimensional radiation (Frank close-fit, docs/references/ship_physics.md §3.2) against independent numbers:
 // the wave kernel and the Green function against the exponential integral and the principal-value
 // integral evaluated by adaptive quadrature (mpmath, 30 digits); the semicircle and a Lewis form
 // against the Lewis closed forms in the frequency limits; the damping from the pressure against
@@ -30,7 +30,7 @@ std::vector<Offset> semicircle(double R, int n = 64) {
   return h;
 }
 
-// The Lewis contour of ship_physics.md 3.2 (theta from the keel to the waterline).
+// The Lewis contour of docs/references/ship_physics.md §3.2 (theta from the keel to the waterline).
 std::vector<Offset> lewis_contour(const LewisSection& s, int n = 64) {
   std::vector<Offset> h;
   for (int i = 0; i <= n; ++i) {
@@ -109,7 +109,7 @@ TEST(Radiation2D, SemicircleLimitsAreTheDoubleBodyAddedMass) {
   EXPECT_TRUE(std::isnan(lo.a33));
 }
 
-// ship_physics.md 3.2 test row (B 32.26 m, T 9.5 m, sigma 0.8279): the Lewis closed forms
+// docs/references/ship_physics.md §3.2 test row (B 32.26 m, T 9.5 m, sigma 0.8279): the Lewis closed forms
 // a33(inf) = 436 865 kg/m and a22(0) = 156 180 kg/m, on the Lewis contour itself.
 TEST(Radiation2D, LewisFormLimitsMatchTheClosedForms) {
   const double B = 32.26, T = 9.5;

@@ -1,4 +1,4 @@
-// Roll damping by Ikeda's simplified method (ship_physics.md 3.3): the published total for the
+// Roll damping by Ikeda's simplified method (docs/references/ship_physics.md §3.3): the published total for the
 // reference case, the components' dependence on amplitude and speed, the default ship's estimate
 // (a few per cent of critical), and the scenario keys (coefficients keep their old meaning).
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@ using namespace shipsim::hull;
 namespace {
 const std::string kDefault = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
 
-// ship_physics.md 4.2 row 1: L/B 6, B/d 4, Cb 0.65, Cm 0.98, phi_a 10 deg, b_BK/B 0.025,
+// docs/references/ship_physics.md §4.2 row 1: L/B 6, B/d 4, Cb 0.65, Cm 0.98, phi_a 10 deg, b_BK/B 0.025,
 // l_BK/L 0.2, OG/d -0.2, omega^ 0.6, Lpp 300 m, V 0.
 IkedaInput reference_case() {
   IkedaInput in;

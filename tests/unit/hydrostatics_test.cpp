@@ -1,4 +1,4 @@
-// Hydrostatics against analytic values (ship_physics.md 2.1 and 4.1).
+// Hydrostatics against analytic values (docs/references/ship_physics.md §2.1 and §4.1).
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -72,7 +72,7 @@ TEST(Hydrostatics, GzIsContinuousThroughDeckEdgeImmersion) {
 }
 
 TEST(Hydrostatics, WigleyMatchesClosedFormsWithinOnePerMille) {
-  // L 3, B 0.3, T 0.1875 (ship_physics.md 2.1): V = 4LBT/9, KB = 5T/8, BM = 3B^2/35T,
+  // L 3, B 0.3, T 0.1875 (docs/references/ship_physics.md §2.1): V = 4LBT/9, KB = 5T/8, BM = 3B^2/35T,
   // BML = 3L^2/40T, Aw = 2LB/3.
   const double L = 3, B = 0.3, T = 0.1875;
   Hydrostatics h = make("wigley:L=3,B=0.3,T=0.1875,D=0.25", T, 0.13, 161, 80);
@@ -223,7 +223,7 @@ TEST(Hydrostatics, FishingVesselMatchesSimpsonOnTheOffsets) {
 }
 
 TEST(Hydrostatics, LewisCoefficientsMatchReferenceRow) {
-  // ship_physics.md 3.2 / 4.2 row 3: B 32.26, T 9.5, sigma 0.8279.
+  // docs/references/ship_physics.md §3.2 / §4.2 row 3: B 32.26, T 9.5, sigma 0.8279.
   const double B = 32.26, T = 9.5;
   const LewisSection s = lewis_section(B, T, 0.8279 * B * T, 1025.0);
   EXPECT_NEAR(s.c1, 4.0505, 1e-4);

@@ -1,5 +1,5 @@
 // shipsim-hydrostatics as a user runs it: its JSON against the wall-sided box-barge formulas and
-// the Wigley closed forms (ship_physics.md 2.1 and 4.1), the long-wave limit of GZ on a crest or
+// the Wigley closed forms (docs/references/ship_physics.md §2.1 and §4.1), the long-wave limit of GZ on a crest or
 // trough, the loss of stability on a crest, and one-line errors with exit status 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -99,7 +99,7 @@ TEST(HydrostaticsTool, WigleyMatchesClosedFormsWithinOnePerMille) {
   EXPECT_NEAR(number(r.out, "BML_m") / (3 * L * L / (40 * T)), 1.0, 1e-3);
   EXPECT_NEAR(number(r.out, "waterplane_area_m2") / (2 * L * B / 3), 1.0, 1e-3);
   EXPECT_NEAR(number(r.out, "LCB_m") / L, 0.5, 1e-4);
-  const double GM = 5 * T / 8 + 3 * B * B / (35 * T) - KG;  // 0.02833 m (ship_physics.md 4.1)
+  const double GM = 5 * T / 8 + 3 * B * B / (35 * T) - KG;  // 0.02833 m (docs/references/ship_physics.md §4.1)
   EXPECT_NEAR(number(r.out, "GM_m") / GM, 1.0, 5e-3);
   // Small heel: GZ = GM sin(phi) to first order.
   EXPECT_NEAR(gz_curve(r.out)[2] / (GM * std::sin(shipsim::deg2rad(2))), 1.0, 1e-2);

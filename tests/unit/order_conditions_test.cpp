@@ -57,7 +57,7 @@ TEST(OrderConditions, EveryButcherTableHasItsOrderAndNotMore) {
 }
 
 TEST(OrderConditions, PapersSdirkVectorNeedsTheFactorTen) {
-  // integrators.md 3.4: with SDIRK4's c the printed d gives sum d c = 0.2, not 0.02.
+  // docs/references/integrators.md §3.4: with SDIRK4's c the printed d gives sum d c = 0.2, not 0.02.
   const double c[5] = {0.25, 0.75, 11.0 / 20, 0.5, 1};
   const double d[5] = {-0.54, 0.44, 0.1, 0.1, -0.1};
   double sdc = 0;
@@ -77,7 +77,7 @@ TEST(OrderConditions, RosenbrockSets) {
         C(i, j) = r.C(i, j);
       }
     }
-    // The paper's printed digits hold the lower orders only to ~1e-8 (integrators.md 3.2).
+    // The paper's printed digits hold the lower orders only to ~1e-8 (docs/references/integrators.md §3.2).
     const double tol = r.method == "kaps-rentrop-paper" ? 1e-7 : 1e-12;
     const OrderReport rep = check_rosenbrock_order(a, C, m, r.gamma, 5, tol);
     EXPECT_EQ(rep.order, r.order) << r.method << " next " << rep.max_residual_next << " "
@@ -114,7 +114,7 @@ double stability_function(const std::string& method, double z) {
 }  // namespace
 
 TEST(StabilityFunction, AtInfinity) {
-  // integrators.md section 0: R(inf) per method; z = -1e7 is far enough for 1e-5.
+  // docs/references/integrators.md §0: R(inf) per method; z = -1e7 is far enough for 1e-5.
   const double z = -1e7;
   EXPECT_NEAR(stability_function("radau-iia-3", z), 0.0, 1e-5);
   EXPECT_NEAR(stability_function("sdirk4", z), 0.0, 1e-5);

@@ -1,4 +1,4 @@
-// The sign conventions of DESIGN.md on the whole ship (in process): calm water at equilibrium stays
+// The sign conventions of docs/references/architecture.md §4 on the whole ship (in process): calm water at equilibrium stays
 // at rest; a positive rudder angle turns the ship to starboard; positive roll is starboard down and
 // is righted by the hydrostatics; the PD autopilot steers back toward its heading.
 #include <gtest/gtest.h>

@@ -243,7 +243,7 @@ TEST(MeshHull, FrameKeysXAftZDownMillimetresGiveTheSameShip) {
 }
 
 TEST(BuiltInWigley, DisplacementWithinOnePerMilleAtTheDefaultResolution) {
-  // 4LBT/9 = 0.075 m^3 for L 3, B 0.3, T 0.1875 (ship_physics.md 2.1). At 41 stations and 16
+  // 4LBT/9 = 0.075 m^3 for L 3, B 0.3, T 0.1875 (docs/references/ship_physics.md §2.1). At 41 stations and 16
   // points the chords alone gave 0.35 % low (GM 0.5 % high); the interior offsets now carry the
   // sections' exact area and what is left is the trapezoid along x, -h^2/4 = -0.0625 %.
   const double L = 3, B = 0.3, T = 0.1875, KG = 0.13;

@@ -164,7 +164,7 @@ TEST(ArkodeOracle, FullyImplicitTableauIsRefused) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// CVODE against the Test Set references (integrators.md 5).
+// CVODE against the Test Set references (docs/references/integrators.md §5).
 
 struct CvodeCase {
   const char* problem;
@@ -488,7 +488,7 @@ TEST(Arkode, FixedStepLandsOnTheGrid) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Our stiff methods against the same references, adaptive (integrators.md 5). Measured over the 18
+// Our stiff methods against the same references, adaptive (docs/references/integrators.md §5). Measured over the 18
 // runs (3 methods x 3 problems x 2 tolerances): 0.00-1.85 tolerance units (kaps-rentrop on vdpol
 // at 1e-7 the largest); the bound, 4 units, sits about 2x outside, where CVODE itself (above) is
 // at 3.5-41 units. Tighter tolerance must take more steps. (A proportionality bound on the errors is not asserted here: kaps-rentrop is 0.06 units

@@ -100,7 +100,7 @@ TEST(ViewData, LoggedGeometryIsEnoughAndGivesTheSameMesh) {
   ASSERT_EQ(mesh.vertices.size(), used.vertices.size());
   for (std::size_t i = 0; i < used.vertices.size(); ++i) EXPECT_EQ(mesh.vertices[i], used.vertices[i]) << i;
   EXPECT_EQ(mesh.triangles, used.triangles);
-  EXPECT_LT(msg.getEncodedSize(), 60 * 1024);  // a routine message (DESIGN.md)
+  EXPECT_LT(msg.getEncodedSize(), 60 * 1024);  // a routine message (docs/references/architecture.md §4)
 
   const std::string missing = "/nonexistent/shipsim_view_test.hull";
   const std::string key = "hull = ";

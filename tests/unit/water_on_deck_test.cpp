@@ -1,4 +1,4 @@
-// Decks and what stands on them (issue 12; ../shared/reference/capsize_physics.md 6): the weir and
+// Decks and what stands on them (issue 12; docs/references/capsize_physics.md §6): the weir and
 // orifice laws, the quasi-static free surface on a heeled deck, the loll angle a known mass of
 // water on deck gives a box barge, the buoyancy of an immersed forecastle, and a bulwark high
 // enough that the capsize scenario ships no water.

@@ -1,5 +1,5 @@
 // Irregular seas: spectra, spreading, the portable RNG and the realisation
-// (../shared/reference/ship_physics.md 3.8; test ladder item 3 of section 4.3).
+// (docs/references/ship_physics.md §3.8; test ladder item 3 of section 4.3).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -161,7 +161,7 @@ TEST(WaveSpectra, ZerothMomentIsHsSquaredOver16ForIttcAndPiersonMoskowitz) {
 }
 
 TEST(WaveSpectra, IttcMatchesTheReferenceCoefficients) {
-  // ship_physics.md 3.8 in the rounded form S = 487 Hs^2/Tp^4 w^-5 exp(-1949/Tp^4 w^-4).
+  // docs/references/ship_physics.md §3.8 in the rounded form S = 487 Hs^2/Tp^4 w^-5 exp(-1949/Tp^4 w^-4).
   const double hs = 2.5, tp = 7.4;
   const Spectrum s = Spectrum::ittc(hs, tp);
   const double tp4 = std::pow(tp, 4);
@@ -250,7 +250,7 @@ TEST(WaveSpectra, DnvGammaRule) {
 // ---------------------------------------------------------------- directional spreading
 
 TEST(WaveSpreading, Cos2sIsNormalised) {
-  EXPECT_NEAR(cos2s_normalisation(1.0), 1.0 / kPi, 1e-15);  // ship_physics.md 3.8: G(1) = 1/pi
+  EXPECT_NEAR(cos2s_normalisation(1.0), 1.0 / kPi, 1e-15);  // docs/references/ship_physics.md §3.8: G(1) = 1/pi
   EXPECT_NEAR(cos2s_normalisation(0.5), 0.25, 1e-15);       // Gamma(1.5)^2 / (pi Gamma(2))
   for (double s : {0.5, 1.0, 2.5, 10.0, 75.0, 300.0}) {
     const double total = simpson([s](double t) { return cos2s_density(t, s); }, -kPi, kPi, 200000);

@@ -1,5 +1,5 @@
 // Irregular seas: a spectrum, spreading and seed turned into a component table (WaveField),
-// following ship_physics.md 3.8. Single summation: every component has its own frequency and its
+// following docs/references/ship_physics.md §3.8. Single summation: every component has its own frequency and its
 // own direction, and the frequencies are random, so the sea repeats neither in time nor in space.
 //
 //   equal-energy   N bins of equal energy; omega_i drawn from S restricted to bin i (stratified
@@ -33,7 +33,7 @@ enum class Discretisation { kRandomInBin, kEqualEnergy };
 // exp(-20) of m0 lies below 0.5 wp and 0.5 % above 4 wp.
 constexpr double kDefaultOmegaMinFactor = 0.5;
 constexpr double kDefaultOmegaMaxFactor = 4.0;
-// One message holds every component; 1000 of them are 40 kB (DESIGN.md: keep messages < 60 kB).
+// One message holds every component; 1000 of them are 40 kB (docs/references/architecture.md §4: keep messages < 60 kB).
 constexpr int kMaxComponents = 1000;
 
 struct IrregularSea {

@@ -1,4 +1,4 @@
-// Wave spectra and directional spreading (../shared/reference/ship_physics.md, section 3.8).
+// Wave spectra and directional spreading (docs/references/ship_physics.md §3.8).
 // S(omega) is one-sided, over the intrinsic circular frequency (relative to the water) [m^2 s/rad];
 // m0 = int S d omega = Hs^2 / 16. Every shape here is A omega^-5 exp(-B omega^-4), JONSWAP times
 // its peak enhancement.
@@ -11,7 +11,7 @@ namespace shipsim::wave {
 enum class SpectrumShape { kIttc, kJonswap, kPiersonMoskowitz };
 
 // DNV-RP-C205 peak enhancement from k = Tp / sqrt(Hs) (Tp in s, Hs in m): 5 for k <= 3.6,
-// exp(5.75 - 1.15 k) for 3.6 < k <= 5, 1 above (ship_physics.md 3.8).
+// exp(5.75 - 1.15 k) for 3.6 < k <= 5, 1 above (docs/references/ship_physics.md §3.8).
 double dnv_jonswap_gamma(double hs, double tp);
 
 class Spectrum {
@@ -60,7 +60,7 @@ class Spectrum {
   bool dnv_rule_ = false;
 };
 
-// cos-2s spreading (Longuet-Higgins 1963; ship_physics.md 3.8): D(dtheta) = G(s) cos^{2s}(dtheta/2)
+// cos-2s spreading (Longuet-Higgins 1963; docs/references/ship_physics.md §3.8): D(dtheta) = G(s) cos^{2s}(dtheta/2)
 // on |dtheta| <= pi, with G(s) = 2^{2s-1} Gamma^2(s+1) / (pi Gamma(2s+1)) so that int D = 1.
 double cos2s_normalisation(double s);
 double cos2s_density(double dtheta, double s);

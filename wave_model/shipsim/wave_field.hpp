@@ -1,5 +1,5 @@
 // A concrete sea: a table of Airy components plus a uniform current, and the incident-wave
-// kinematics every consumer evaluates from it (../shared/reference/ship_physics.md, section 3.6).
+// kinematics every consumer evaluates from it (docs/references/ship_physics.md §3.6).
 // Earth NED axes; elevation zeta positive up; component i has phase
 //   theta_i = k_i (x cos chi_i + y sin chi_i) - omega_i t + eps_i.
 #pragma once
@@ -56,7 +56,7 @@ WaveField from_config(const Config& c);
 double direction_from_config(const Config& c);
 
 // Point kinematics (linear Airy, deep or finite depth). Above the mean level the dynamic pressure
-// is continued by shifting to the local surface (ship_physics.md 3.6 option (b)):
+// is continued by shifting to the local surface (docs/references/ship_physics.md §3.6 option (b)):
 //   p = rho g [ z_down + ramp * sum a_i F_i(d) cos theta_i ],  d = z_down + zeta (depth below the
 // local surface), F_i(d) = exp(-k_i d) in deep water (the Smith effect), so p = 0 on the surface.
 class Kinematics {
