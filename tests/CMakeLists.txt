@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests, one executable per library.
+# Unit tests: an executable per library or topic (a library may have several).
 function(shipsim_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main shipsim_warnings)
@@ -121,7 +121,7 @@ shipsim_unit_test(realtime_pacer_test unit/realtime_pacer_test.cpp)
 target_link_libraries(realtime_pacer_test PRIVATE shipsim_integrator)
 
 # docs/SCENARIO_KEYS.md is generated from the schema; it must match the programs.
-# Every citation resolves inside the repository: no ../shared, every docs/references file and
+# Every citation resolves inside the repository: nothing outside it, every docs/references file and
 # section that is cited exists, no bare reference names, no *.md path that is not there.
 add_test(NAME references_resolve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_references.sh ${PROJECT_SOURCE_DIR})
 

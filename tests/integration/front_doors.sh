@@ -107,7 +107,7 @@ check "steep wave: one warning line" [ "$(wc -l < "$TMP/w.err")" = 1 ]
 check "steep wave: names the key and the limit ($(cat "$TMP/w.err"))" \
   bash -c "grep -q 'wave.height_m = 50: steepness H/lambda = 0.39' '$TMP/w.err' && grep -q '1/7' '$TMP/w.err'"
 "$RUN" "$S/capsize.ini" --check 2> "$TMP/w.err"
-check "capsize.ini (H/lambda 1/10): no warning" [ ! -s "$TMP/w.err" ]
+check "capsize.ini (H/lambda 1/15): no warning" [ ! -s "$TMP/w.err" ]
 sed 's/^lpp 34.5/lpp 345/' "$ROOT/hulls/fishing_vessel.hull" > "$TMP/long.hull"
 "$RUN" "$S/default.ini" --set ship.hull="$TMP/long.hull" --check 2> "$TMP/w.err"
 check "lpp 10x the stations: one warning naming lpp ($(cat "$TMP/w.err"))" \
