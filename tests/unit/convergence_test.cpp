@@ -5,6 +5,8 @@
 #include <cmath>
 #include <algorithm>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "shipsim/butcher_tableau.hpp"
@@ -78,13 +80,45 @@ double asymptotic_order(const std::function<double(int)>& error_with_steps) {
   return order;
 }
 
+// The published order of each method with a fixed step, written here rather than read from the
+// method under test (its order() is checked against this table below). A new method must add its
+// row. Sources in docs/references/integrators.md §0 and §2:
+int published_order(const std::string& method) {
+  static const std::vector<std::pair<std::string, int>> table = {
+      {"rk4", 4},                 // Kutta 1901; Hairer, Norsett & Wanner I, Table II.1.1
+      {"merson", 4},              // Merson 1957; Hairer, Norsett & Wanner I, Section II.4
+      {"higham-hall", 5},         // Higham & Hall 1990, the 5(4) pair (5 propagated)
+      {"dopri5", 5},              // Dormand & Prince 1980, J. Comput. Appl. Math. 6:19-26
+      {"gauss-legendre-2", 4},    // Butcher 1964: s-stage Gauss, order 2s
+      {"dirk3", 4},               // Crouzeix 1975, Norsett 1974: 3-stage DIRK of order 4
+      {"radau-iia-3", 5},         // Ehle 1969; Hairer & Wanner II, Section IV.5: order 2s - 1
+      {"sdirk4", 4},              // Hairer & Wanner II, Table IV.6.5
+      {"kaps-rentrop", 4},        // Kaps & Rentrop 1979, GRK4T
+      // The paper states 4, but its printed coefficients fail the order-4 condition of the tree
+      // [[t,t]] by -0.0145 (50-digit check, docs/references/integrators.md §3.2): order 3.
+      {"kaps-rentrop-paper", 3},
+      {"scraton", 3},             // Scraton 1989, "third-order linearly implicit L-stable"
+      {"auto", 5},                // its pair: higham-hall (5) while non-stiff, radau-iia-3 (5)
+  };
+  for (const auto& [name, p] : table) {
+    if (name == method) return p;
+  }
+  ADD_FAILURE() << method << ": no published order in convergence_test.cpp's table";
+  return 0;
+}
+
 class EveryMethod : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
+TEST_P(EveryMethod, DeclaredOrderIsThePublishedOne) {
+  if (!make_integrator(GetParam())->supports_fixed_step()) GTEST_SKIP() << "adaptive only";
+  EXPECT_EQ(make_integrator(GetParam())->order(), published_order(GetParam()));
+}
+
 TEST_P(EveryMethod, OrderOnAutonomousNonlinearProblem) {
   if (!make_integrator(GetParam())->supports_fixed_step()) GTEST_SKIP() << "adaptive only";
-  const int p = make_integrator(GetParam())->order();
+  const int p = published_order(GetParam());
   const double order = asymptotic_order([&](int n) {
     NonlinearRotation prob;
     auto integ = make_integrator(GetParam());
@@ -103,7 +137,7 @@ TEST_P(EveryMethod, OrderOnAutonomousNonlinearProblem) {
 
 TEST_P(EveryMethod, OrderOnNonAutonomousProblem) {
   if (!make_integrator(GetParam())->supports_fixed_step()) GTEST_SKIP() << "adaptive only";
-  const int p = make_integrator(GetParam())->order();
+  const int p = published_order(GetParam());
   const double order = asymptotic_order([&](int n) {
     return global_error<Riccati>(GetParam(), 3.0, n, 1.0, &Riccati::exact);
   });
@@ -284,7 +318,7 @@ class ImplicitOrder : public ::testing::TestWithParam<OrderCase> {};
 
 TEST_P(ImplicitOrder, BrusselatorFixedStepAtDefaultTolerances) {
   const OrderCase& c = GetParam();
-  const int p = make_integrator(c.method)->order();
+  const int p = published_order(c.method);
   auto prob = make_problem("brusselator");
   const Vec exact = *prob->reference(2.0);
   expect_order_on_every_halving(c.method, p, "brusselator", [&](double h) {
@@ -294,7 +328,7 @@ TEST_P(ImplicitOrder, BrusselatorFixedStepAtDefaultTolerances) {
 
 TEST_P(ImplicitOrder, ProtheroRobinsonSinTFixedStepAtDefaultTolerances) {
   const OrderCase& c = GetParam();
-  const int p = make_integrator(c.method)->order();
+  const int p = published_order(c.method);
   ProblemOptions o;
   o.lambda = -1.0;
   auto prob = make_problem("prothero-robinson", o);
