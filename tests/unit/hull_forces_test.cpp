@@ -58,20 +58,35 @@ TEST(HullForces, CalmWaterAtServiceSpeedIsInEquilibrium) {
   EXPECT_LT(f.tail<3>().norm(), 1e-6 * m.properties().mass);
 }
 
-TEST(HullForces, BreakdownSumsToTotal) {
-  const Config c = Config::load(std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini", {});
-  HullModel m(c);
-  m.set_wave_field(wave::from_config(c));
-  StateVector y = at_rest(m, 3.0);
+// The breakdown against quantities computed without it: a term switched off in the scenario
+// takes exactly its slot out of the total (diffraction, water on deck), and the weight is m g in
+// body axes (closed form). (The total is built as the sum of the slots, so comparing the two
+// would test nothing.)
+TEST(HullForces, BreakdownTermsAreWhatSwitchingThemOffRemoves) {
+  const std::string ini = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
+  const Config c = Config::load(ini, {"forces.water_on_deck=on"});
+  HullModel all(c);
+  HullModel no_diffraction(Config::load(ini, {"forces.water_on_deck=on", "forces.diffraction=off"}));
+  HullModel no_deck_water(Config::load(ini, {"forces.water_on_deck=off"}));
+  for (HullModel* m : {&all, &no_diffraction, &no_deck_water}) m->set_wave_field(wave::from_config(c));
+  StateVector y = at_rest(all, 3.0);
   y(idx::phi) = 0.2;
   y(idx::v) = 0.3;
   y(idx::r) = 0.05;
   y(idx::delta) = 0.1;
+  y(idx::deck_water) = 3.0;  // m^3 on deck
   Breakdown b;
-  const Vector6 f = m.force(12.3, y, &b);
-  Vector6 sum = Vector6::Zero();
-  for (const auto& t : b) sum += t;
-  EXPECT_LT((sum - f).norm(), 1e-9 * f.norm());
+  const Vector6 f = all.force(12.3, y, &b);
+  ASSERT_GT(b[kDiffraction].norm(), 0.0);
+  ASSERT_GT(b[kWaterOnDeck].norm(), 0.0);
+  EXPECT_LT((f - no_diffraction.force(12.3, y) - b[kDiffraction]).norm(), 1e-9 * f.norm());
+  EXPECT_LT((f - no_deck_water.force(12.3, y) - b[kWaterOnDeck]).norm(), 1e-9 * f.norm());
+  const double mg = all.properties().mass * wave::kGravity;
+  const double phi = y(idx::phi), theta = y(idx::theta);
+  Vector6 weight;
+  weight << -mg * std::sin(theta), mg * std::cos(theta) * std::sin(phi),
+      mg * std::cos(theta) * std::cos(phi), 0, 0, 0;
+  EXPECT_LT((b[kGravity] - weight).norm(), 1e-12 * mg);
 }
 
 TEST(Rudder, PositiveAngleTurnsToStarboard) {
