@@ -123,8 +123,20 @@ TEST(CapsizePhysics, SteadyTurnHeelsOutwardAsTheClassicFormula) {
               V, R, p.gm, rad2deg(phi), rad2deg(classic), -phi / classic);
   EXPECT_GT(r, 0);      // starboard rudder, starboard turn
   EXPECT_LT(phi, 0);    // heel to port: outward
-  EXPECT_GT(-phi / classic, 0.4);
-  EXPECT_LT(-phi / classic, 1.3);
+  // The independent value: the lever balance of docs/references/capsize_physics.md §2 with the
+  // acting point of §3, tan phi = u r z_H / (g GM), z_H the depth below G of the hull's
+  // lateral-force point, which both published 4-DOF data sets put 0.35 d below the waterline
+  // (ship.lateral_force_depth = 0.35): z_H = KG - (1 - 0.35) d.
+  const double z_h = kg - (1 - 0.35) * p.draft;
+  EXPECT_NEAR(m.lateral_force_depth_below_g(), z_h, 1e-9);
+  const double lever = std::atan(u * r * z_h / (wave::kGravity * p.gm));
+  std::printf("steady turn: lever formula %.3f deg, heel / lever %.3f\n", rad2deg(lever),
+              -phi / lever);
+  // The formula leaves out the rudder's roll moment, which opposes this heel (on its own, before
+  // issue 12, it heeled the ship 0.07 deg inward: 8 % of the lever's heel), and the small
+  // added-mass terms: the heel is below the lever formula's, by less than 15 %.
+  EXPECT_LT(-phi, lever);
+  EXPECT_GT(-phi, 0.85 * lever);
 }
 
 // A following wave's orbital velocity under the crest runs with the wave, i.e. with the ship:
@@ -134,13 +146,11 @@ TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
   for (const std::string prop : {"propeller", "constant-thrust"}) {
     const Config c = Config::load(kDefault, {"wave.type=none", "initial.speed_mps=6",
                                              "propulsion.model=" + prop,
-         // The propulsion models alone: in this wave (crest 0.86 m over a 0.42 m freeboard) the
-         // bulwark's dry well and the water it ships (issue 12, decks) slow the ship on average
-         // (mean gain -0.06 / -0.13 m/s with them), so the speed gained on the down-slope, which
-         // this test compares, is the bare hull's.
+         // The rudder's inflow alone (the rudder term does not depend on the water on deck).
          "forces.water_on_deck=off"});
     HullModel calm(c), waves(c);
-    // lambda = L = 34.5 m following sea, H/lambda = 1/10 (the capsize scenario's wave).
+    // lambda = L = 34.5 m following sea, H/lambda = 1/10 (steeper than the capsize scenario's
+    // 1/15: scenarios/capsize.ini).
     const double lambda = 34.5, H = 3.45;
     const double T = std::sqrt(2 * kPi * lambda / wave::kGravity);
     waves.set_wave_field(wave::regular_wave(H, T, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));
@@ -163,14 +173,31 @@ TEST(CapsizePhysics, RudderLosesYawMomentUnderAFollowingCrest) {
     }
     std::printf("%s: rudder yaw moment calm %.4g, crest %.4g (%.2f), trough %.4g (%.2f) N m\n",
                 prop.c_str(), n_calm, n_crest, n_crest / n_calm, n_trough, n_trough / n_calm);
-    // Orbital speed under the crest ~ a omega exp(-k d) at the rudder's depth (about 1.35 m
-    // below the calm level plus a): 1.1 m/s against u = 6 m/s. In the open stream the moment
-    // goes with u_R^2: measured 0.61 (crest) and 1.92 (trough) of calm. In the slipstream the
-    // propeller's acceleration (larger at the lower advance ratio) makes up part of the loss:
-    // measured 0.89 and 1.28. The bounds sit just outside each.
+    // The independent value. The rudder's centre (rudder_z = 1.3 m above the baseline in the hull
+    // file) is d_R below the calm level at this trim; linear deep-water kinematics shifted to the
+    // local surface (docs/references/ship_physics.md §3.6 (b)) give the wave's horizontal
+    // velocity a omega exp(-k d') there, d' its depth below the local surface: d_R + a under the
+    // crest, d_R - a under the trough, and 0 (the surface value) when the rudder is out of the
+    // water. Following sea, no sway: v_R = 0, alpha_R = delta, so the moment goes with u_R^2,
+    // u_R = u - u_wave in the open stream, the MMG slipstream speed of that inflow with the
+    // propeller (docs/references/capsize_physics.md §4.3).
+    const double a = H / 2, k = 2 * kPi / lambda, omega = 2 * kPi / T;
+    const Eigen::Vector3d cg = calm.hydrostatics().cg();
+    const double th = y(idx::theta), x_r = -0.6 - cg.x(), z_r = cg.z() - 1.3;
+    const double d_r = y(idx::z) - std::sin(th) * x_r + std::cos(th) * z_r;
+    const double u_crest = a * omega * std::exp(-k * std::max(0.0, d_r + a));
+    const double u_trough = a * omega * std::exp(-k * std::max(0.0, d_r - a));
     const bool slip = prop == "propeller";
-    EXPECT_LT(n_crest, (slip ? 0.93 : 0.7) * n_calm);
-    EXPECT_GT(n_trough, (slip ? 1.2 : 1.7) * n_calm);
+    const auto inflow = [&](double u) { return slip ? waves.propeller().rudder_inflow(u) : u; };
+    const double crest = std::pow(inflow(6.0 - u_crest) / inflow(6.0), 2);
+    const double trough = std::pow(inflow(6.0 + u_trough) / inflow(6.0), 2);
+    std::printf("%s: rudder %.3f m below the calm level; expected crest %.4f, trough %.4f\n",
+                prop.c_str(), d_r, crest, trough);
+    // Tolerance: the scan finds the crest and trough to pi/200 in phase (elevation and orbital
+    // speed within 1.3e-4 of their extremes), and trim turns the wave velocity into body axes
+    // with cos(theta) ~ 1 - 5e-5: 1e-3 of the ratio covers both.
+    EXPECT_NEAR(n_crest / n_calm, crest, 1e-3 * crest);
+    EXPECT_NEAR(n_trough / n_calm, trough, 1e-3 * trough);
   }
   // Switched off, the rudder does not feel the wave.
   const Config c = Config::load(kDefault, {"wave.type=none", "forces.orbital_velocity=off"});
