@@ -119,8 +119,26 @@ TEST(ImmersedAddedMass, DroppedHullFallsAtGUntilTheKeelTouches) {
   EXPECT_NEAR(imm.min_accel, kG, 0.01 * kG);
   EXPECT_NEAR(imm.max_accel, kG, 0.01 * kG);
   const Drop old = drop("constant");
-  std::printf("constant: acceleration %.3f .. %.3f m/s^2\n", old.min_accel, old.max_accel);
-  EXPECT_LT(old.max_accel, 0.6 * kG);
+  // The expected value: only gravity acts clear of the water, through the constant mass matrix,
+  // (M_RB + A) nu' = m g (-sin theta, 0, cos theta, 0, 0, 0) at the equilibrium trim, and the
+  // earth-z acceleration is -sin theta u' + cos theta w' (g m / (m + A33) without coupling).
+  const HullModel cm(Config::load(kDefault, {"wave.type=none", "forces.added_mass=constant"}));
+  const auto& p = cm.properties();
+  const Matrix6 Minv = (p.rigid_body_mass() + p.added_mass).inverse();
+  const double th = p.equilibrium_theta;
+  Vector6 tau = Vector6::Zero();
+  tau(0) = -p.mass * kG * std::sin(th);
+  tau(2) = p.mass * kG * std::cos(th);
+  const Vector6 acc = Minv * tau;
+  const double expected = -std::sin(th) * acc(0) + std::cos(th) * acc(2);
+  // Tolerance: the strip heave damping -b33 w already acts at the first dry sample, whose
+  // stencil ends at t = 0.04 s with w <= 0.04 s x expected: it lowers the acceleration by at
+  // most Minv33 b33 w; 1e-3 of it more for the second differences of the 0.02 s output.
+  const double tol = Minv(2, 2) * cm.heave_damping() * 0.04 * expected + 1e-3 * expected;
+  std::printf("constant: acceleration %.3f .. %.3f m/s^2, expected %.4f +- %.4f (g m/(m + A33) "
+              "%.4f)\n", old.min_accel, old.max_accel, expected, tol,
+              kG * p.mass / (p.mass + p.added_mass(2, 2)));
+  EXPECT_NEAR(old.max_accel, expected, tol);
 }
 
 // At the calm-water equilibrium every section is at its loading draft: A(q) is strip_added_mass's
