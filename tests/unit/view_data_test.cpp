@@ -81,7 +81,13 @@ TEST(ViewData, HullIsTheHullLibrarysMeshAboutG) {
   EXPECT_LT(max_err, 1e-3);  // 5 significant digits of metres on a 35 m hull
   // Body z is down from G: the keel (baseline, z_hull = 0) is KG below G.
   EXPECT_NEAR(keel, model.hydrostatics().cg().z(), 1e-3);
-  EXPECT_EQ(static_cast<int>(t[3]), mesh.triangles[1][0]);
+  // Every index of every triangle, in order.
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      ASSERT_EQ(static_cast<long>(t[3 * i + k]), static_cast<long>(mesh.triangles[i][k]))
+          << "triangle " << i << " corner " << k;
+    }
+  }
 }
 
 // The logged geometry gives the same mesh as the hull library, so a log alone is enough: here the
