@@ -29,12 +29,14 @@ def ok(what, cond):
 for spec in a["times"]:
     roll = [m for m in spec["modes"] if m["dof"] == "roll"]
     ok("t = %g: one roll mode, a complex pair (%s)" % (spec["t"], roll), len(roll) == 1 and roll[0]["im"] > 0)
-    # Measured 1.3 % (|lambda| 0.8915 against 0.880 from the run, whose period still grows a
-    # little with the shrinking amplitude); 3 % is just outside.
+    # Regression pin (no independent value: both sides are the code's): measured 1.3 % (|lambda|
+    # 0.8915 against 0.880 from the run, whose period still grows a little with the shrinking
+    # amplitude); 3 % is just outside. It guards that the linearised spectrum describes the run.
     ok("t = %g: roll |lambda| %.4f vs 2 pi / T of the run %.4f" % (spec["t"], roll[0]["abs"], omega_run),
        abs(roll[0]["abs"] / omega_run - 1) < 0.03)
-    # The hydrostatic sqrt(m g GM / (Ixx + A44)) leaves out the sway-yaw coupling and the
-    # large-angle restoring: measured 4.5 % below; 6 % bounds it.
+    # Regression pin: the hydrostatic sqrt(m g GM / (Ixx + A44)) is the closed form, but it leaves
+    # out the sway-yaw coupling and the large-angle restoring, which have no closed form here:
+    # measured 4.5 % below; 6 % bounds it. It guards the roll mode's mass and stiffness.
     w0 = a["roll_natural_frequency"]
     ok("t = %g: roll |lambda| %.4f vs hydrostatic %.4f" % (spec["t"], roll[0]["abs"], w0),
        abs(roll[0]["abs"] / w0 - 1) < 0.06)

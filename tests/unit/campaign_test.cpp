@@ -203,7 +203,10 @@ TEST(CampaignCase, MechanismFailuresAreTheLogSummarysFlags) {
     ASSERT_TRUE(s.manoeuvres.surf_riding_t && s.manoeuvres.broaching_t);
     EXPECT_EQ(r.surf_riding_time_s, *s.manoeuvres.surf_riding_t);
     EXPECT_EQ(r.broaching_time_s, *s.manoeuvres.broaching_t);
-    EXPECT_NEAR(r.broaching_time_s, 45.5, 0.051);  // scenarios/capsize.ini's header
+    // Regression pin: the times in scenarios/capsize.ini's header, measured with this scenario
+    // (no published value exists for it); they guard that the campaign runs the scenario as
+    // shipsim-run does. The flags' own agreement with the log summary is checked bit for bit above.
+    EXPECT_NEAR(r.broaching_time_s, 45.5, 0.051);
     EXPECT_NEAR(r.surf_riding_time_s, 10.1, 0.051);
     EXPECT_FALSE(r.capsized);  // capsizes at 54.0 s, after the exposure
   }

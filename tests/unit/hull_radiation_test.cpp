@@ -323,9 +323,11 @@ TEST(StripRadiation, DefaultShipUsesStripDampingUnlessARatioIsSet) {
               sr.b44 / (2 * std::sqrt(M44 * c44)), ikeda_wave);
   EXPECT_GT(sr.b44, 0.0);
   EXPECT_GT(sr.b22, 0.0);
-  // Measured zeta33 0.19109, zeta55 0.19843; over the hull discretisation (61 or 81 stations, 24
-  // or 32 points per side) 0.19106-0.19109 and 0.19835-0.19843. The bounds sit just outside
-  // (+-0.001, 0.5 %).
+  // Regression pin: no published heave or pitch damping exists for the A-2; the strip sums are
+  // checked against independent 2-D numbers above, and these pin the ship's totals, measured
+  // zeta33 0.19109, zeta55 0.19843 (over the hull discretisation, 61 or 81 stations, 24 or 32
+  // points per side: 0.19106-0.19109 and 0.19835-0.19843). The bounds sit just outside
+  // (+-0.001, 0.5 %) and guard the strip integration over the hull and the natural frequencies.
   EXPECT_NEAR(z33, 0.1911, 0.001);
   EXPECT_NEAR(z55, 0.1984, 0.001);
   EXPECT_NEAR(r.heave_damping(), 2 * 0.2 * std::sqrt(M33 * c33), 1e-9 * r.heave_damping());

@@ -112,9 +112,12 @@ TEST(RollDamping, DefaultShipIsAFewPerCentOfCritical) {
   const double zeta = beq / (2 * std::sqrt(M44 * c44));
   std::printf("A-2 fishing vessel, Ikeda at 10 deg, 3 m/s: zeta = %.4f (B^44 = %.5f)\n", zeta,
               m.ikeda().total);
-  // Measured 0.04288; its spread over the hull discretisation (61 or 81 stations, 24 or 32 points
-  // per side) is 0.04288-0.04290. The bound sits just outside (+-0.0003, 0.7 %); one of Ikeda's
-  // components lost or doubled moves it by far more.
+  // Regression pin: no published roll damping exists for the A-2 (docs/references/capsize_physics.md
+  // §5), so this pins the code's own value, measured 0.04288 when the Ikeda estimate was checked
+  // against the published total of docs/references/ship_physics.md §4.2 row 1 (test above); its
+  // spread over the hull discretisation (61 or 81 stations, 24 or 32 points per side) is
+  // 0.04288-0.04290. The bound sits just outside (+-0.0003, 0.7 %); it guards against one of
+  // Ikeda's components being lost or doubled, which moves it by far more.
   EXPECT_NEAR(zeta, 0.0429, 0.0003);
 }
 
