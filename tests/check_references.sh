@@ -60,7 +60,7 @@ while IFS= read -r hit; do
   case "${token:0:1}" in [A-Za-z0-9_./-]) ;; *) token=${token:1} ;; esac  # drop the character before it
   case "$token" in /*) continue ;; esac   # absolute, URL or "${dir}/x.md": not a citation
   case "$outputs" in *" ${token##*/} "*) continue ;; esac
-  dir=$(dirname "$where")
+  dir=${where%/*}; [ "$dir" = "$where" ] && dir=.
   [ -f "$token" ] || [ -f "$dir/$token" ] || [ -f "docs/$token" ] ||
     bad "$where cites $token, which does not exist in the repository"
 done < <(grep -noE '(^|[^$A-Za-z0-9_./{}-])[A-Za-z0-9_./-]*[A-Za-z0-9_-]\.md' "${files[@]}" /dev/null |
