@@ -1,4 +1,4 @@
-// Two-dimensional radiation (Frank close-fit, ship_physics.md 3.2) against independent numbers:
+// Two-dimensional radiation (Frank close-fit, docs/references/ship_physics.md §3.2) against independent numbers:
 // the wave kernel and the Green function against the exponential integral and the principal-value
 // integral evaluated by adaptive quadrature (mpmath, 30 digits); the semicircle and a Lewis form
 // against the Lewis closed forms in the frequency limits; the damping from the pressure against
@@ -30,7 +30,7 @@ std::vector<Offset> semicircle(double R, int n = 64) {
   return h;
 }
 
-// The Lewis contour of ship_physics.md 3.2 (theta from the keel to the waterline).
+// The Lewis contour of docs/references/ship_physics.md §3.2 (theta from the keel to the waterline).
 std::vector<Offset> lewis_contour(const LewisSection& s, int n = 64) {
   std::vector<Offset> h;
   for (int i = 0; i <= n; ++i) {
@@ -109,7 +109,7 @@ TEST(Radiation2D, SemicircleLimitsAreTheDoubleBodyAddedMass) {
   EXPECT_TRUE(std::isnan(lo.a33));
 }
 
-// ship_physics.md 3.2 test row (B 32.26 m, T 9.5 m, sigma 0.8279): the Lewis closed forms
+// docs/references/ship_physics.md §3.2 test row (B 32.26 m, T 9.5 m, sigma 0.8279): the Lewis closed forms
 // a33(inf) = 436 865 kg/m and a22(0) = 156 180 kg/m, on the Lewis contour itself.
 TEST(Radiation2D, LewisFormLimitsMatchTheClosedForms) {
   const double B = 32.26, T = 9.5;
@@ -323,9 +323,11 @@ TEST(StripRadiation, DefaultShipUsesStripDampingUnlessARatioIsSet) {
               sr.b44 / (2 * std::sqrt(M44 * c44)), ikeda_wave);
   EXPECT_GT(sr.b44, 0.0);
   EXPECT_GT(sr.b22, 0.0);
-  // Measured zeta33 0.19109, zeta55 0.19843; over the hull discretisation (61 or 81 stations, 24
-  // or 32 points per side) 0.19106-0.19109 and 0.19835-0.19843. The bounds sit just outside
-  // (+-0.001, 0.5 %).
+  // Regression pin: no published heave or pitch damping exists for the A-2; the strip sums are
+  // checked against independent 2-D numbers above, and these pin the ship's totals, measured
+  // zeta33 0.19109, zeta55 0.19843 (over the hull discretisation, 61 or 81 stations, 24 or 32
+  // points per side: 0.19106-0.19109 and 0.19835-0.19843). The bounds sit just outside
+  // (+-0.001, 0.5 %) and guard the strip integration over the hull and the natural frequencies.
   EXPECT_NEAR(z33, 0.1911, 0.001);
   EXPECT_NEAR(z55, 0.1984, 0.001);
   EXPECT_NEAR(r.heave_damping(), 2 * 0.2 * std::sqrt(M33 * c33), 1e-9 * r.heave_damping());

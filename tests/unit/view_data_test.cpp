@@ -81,7 +81,13 @@ TEST(ViewData, HullIsTheHullLibrarysMeshAboutG) {
   EXPECT_LT(max_err, 1e-3);  // 5 significant digits of metres on a 35 m hull
   // Body z is down from G: the keel (baseline, z_hull = 0) is KG below G.
   EXPECT_NEAR(keel, model.hydrostatics().cg().z(), 1e-3);
-  EXPECT_EQ(static_cast<int>(t[3]), mesh.triangles[1][0]);
+  // Every index of every triangle, in order.
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      ASSERT_EQ(static_cast<long>(t[3 * i + k]), static_cast<long>(mesh.triangles[i][k]))
+          << "triangle " << i << " corner " << k;
+    }
+  }
 }
 
 // The logged geometry gives the same mesh as the hull library, so a log alone is enough: here the
@@ -100,7 +106,7 @@ TEST(ViewData, LoggedGeometryIsEnoughAndGivesTheSameMesh) {
   ASSERT_EQ(mesh.vertices.size(), used.vertices.size());
   for (std::size_t i = 0; i < used.vertices.size(); ++i) EXPECT_EQ(mesh.vertices[i], used.vertices[i]) << i;
   EXPECT_EQ(mesh.triangles, used.triangles);
-  EXPECT_LT(msg.getEncodedSize(), 60 * 1024);  // a routine message (DESIGN.md)
+  EXPECT_LT(msg.getEncodedSize(), 60 * 1024);  // a routine message (docs/references/architecture.md §4)
 
   const std::string missing = "/nonexistent/shipsim_view_test.hull";
   const std::string key = "hull = ";
