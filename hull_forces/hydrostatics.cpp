@@ -121,10 +121,12 @@ Equilibrium Hydrostatics::solve(double phi, bool free_trim, const wave::WaveFiel
     if (std::abs(step(1)) > 0.1) step *= 0.1 / std::abs(step(1));
     s.z -= step(0);
     s.theta -= step(1);
-    if (step.norm() < 1e-14) return s;
+    // A vanishing step ends the iteration, but is an equilibrium only if the residual is small too:
+    // a hull lifted clear of the water (or sunk) has a zero Jacobian and a zero step.
+    if (step.norm() < 1e-14) break;
   }
   const Eigen::Vector2d r = residual(s);
-  if (r.norm() > 1e-8) {
+  if (!(r.norm() <= 1e-8)) {
     throw std::runtime_error("no hydrostatic equilibrium found for heel " +
                              std::to_string(rad2deg(phi)) + " deg (residual " +
                              std::to_string(r.norm()) + ")");

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "shipsim/config.hpp"
 
@@ -32,14 +35,41 @@ StabilityAssessment is_code_2008(const std::function<double(double)>& gz, double
   double gz_beyond_30 = a.gz_m[30];
   for (std::size_t i = 30; i <= 90; ++i) gz_beyond_30 = std::max(gz_beyond_30, a.gz_m[i]);
   a.criteria = {
-      {"2.2.1", "area under GZ 0-30 deg [m rad]", a30, 0.055, a30 >= 0.055},
-      {"2.2.1", "area under GZ 0-40 deg [m rad]", a40, 0.090, a40 >= 0.090},
-      {"2.2.1", "area under GZ 30-40 deg [m rad]", a3040, 0.030, a3040 >= 0.030},
+      {"2.2.1", "area under GZ 0-30 deg [m rad]", a30, 0.055, a30 >= 0.055, false, ""},
+      {"2.2.1", "area under GZ 0-40 deg [m rad]", a40, 0.090, a40 >= 0.090, false, ""},
+      {"2.2.1", "area under GZ 30-40 deg [m rad]", a3040, 0.030, a3040 >= 0.030, false, ""},
       {"2.2.2", "largest GZ at a heel of 30 deg or more [m]", gz_beyond_30, 0.20,
-       gz_beyond_30 >= 0.20},
-      {"2.2.3", "heel of the maximum GZ [deg]", phi_max, 25.0, phi_max >= 25.0},
-      {"2.2.4", "initial GM0 (no free-surface correction) [m]", gm0, 0.15, gm0 >= 0.15},
+       gz_beyond_30 >= 0.20, false, ""},
+      {"2.2.3", "heel of the maximum GZ [deg]", phi_max, 25.0, phi_max >= 25.0, false, ""},
+      {"2.2.4", "initial GM0 (no free-surface correction) [m]", gm0, 0.15, gm0 >= 0.15, false, ""},
   };
+  // A criterion over heels [lo, hi] where some GZ is missing cannot be judged: say which heels.
+  const int span[][2] = {{0, 30}, {0, 40}, {30, 40}, {30, 90}, {0, 90}};
+  for (std::size_t c = 0; c < 5; ++c) {
+    std::vector<int> missing;
+    for (int d = span[c][0]; d <= span[c][1]; ++d) {
+      if (!std::isfinite(a.gz_m[static_cast<std::size_t>(d)])) missing.push_back(d);
+    }
+    if (missing.empty()) continue;
+    std::ostringstream heels;  // runs of degrees: "85-90", "25, 27-30"
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+      std::size_t j = i;
+      while (j + 1 < missing.size() && missing[j + 1] == missing[j] + 1) ++j;
+      heels << (i > 0 ? ", " : "") << missing[i];
+      if (j > i) heels << "-" << missing[j];
+      i = j;
+    }
+    Criterion& k = a.criteria[c];
+    k.value = std::nan("");
+    k.pass = false;
+    k.undetermined = true;
+    k.note = "no equilibrium found at " + heels.str() + " deg";
+  }
+  if (!std::isfinite(gm0)) {
+    a.criteria[5].pass = false;
+    a.criteria[5].undetermined = true;
+    a.criteria[5].note = "no equilibrium found upright";
+  }
   a.all_pass = std::all_of(a.criteria.begin(), a.criteria.end(),
                            [](const Criterion& c) { return c.pass; });
   return a;

@@ -13,6 +13,10 @@ struct Criterion {
   std::string name;    // what is measured, with its unit
   double value = 0, limit = 0;
   bool pass = false;
+  // A criterion that needs GZ at a heel where no equilibrium was found (gz() gave NaN) has no
+  // value (NaN), does not pass and says which heels it lacked: "no equilibrium found at 85-90 deg".
+  bool undetermined = false;
+  std::string note;
 };
 
 struct StabilityAssessment {
@@ -21,8 +25,8 @@ struct StabilityAssessment {
   bool all_pass = false;
 };
 
-// `gz(phi_rad)` is the righting arm [m]; `gm0` the initial metacentric height [m] (no free-surface
-// correction is known here). The flooding angle is taken beyond 40 deg (no openings are known).
+// `gz(phi_rad)` is the righting arm [m], NaN where there is no equilibrium; `gm0` the initial
+// metacentric height [m] (no free-surface correction is known here). The flooding angle is taken beyond 40 deg (no openings are known).
 // Areas by Simpson's rule on the 1-degree curve [m rad]; the angle of the maximum refined by the
 // parabola through the largest sample and its neighbours.
 StabilityAssessment is_code_2008(const std::function<double(double)>& gz, double gm0);

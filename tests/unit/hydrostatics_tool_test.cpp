@@ -36,14 +36,16 @@ double number(const std::string& json, const std::string& key) {
   return number_at(json, at + needle.size());
 }
 
-// heel [deg] -> GZ [m], from the list of {"heel_deg":..,"gz_m":..} objects.
+// heel [deg] -> GZ [m], from the list of {"heel_deg":..,"gz_m":..} objects (NaN for a null).
 std::map<double, double> gz_curve(const std::string& json) {
   std::map<double, double> gz;
   const std::string heel = "{\"heel_deg\":", arm = ",\"gz_m\":";
   for (size_t at = json.find(heel); at != std::string::npos; at = json.find(heel, at + 1)) {
     const size_t g = json.find(arm, at);
     if (g == std::string::npos) break;
-    gz[number_at(json, at + heel.size())] = number_at(json, g + arm.size());
+    gz[number_at(json, at + heel.size())] = json.compare(g + arm.size(), 4, "null") == 0
+                                                ? NAN
+                                                : number_at(json, g + arm.size());
   }
   return gz;
 }
@@ -160,4 +162,54 @@ TEST(HydrostaticsTool, BadInputIsOneLineAndExitStatus2) {
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
     EXPECT_NE(r.err.find(c.names), std::string::npos) << r.err;
   }
+}
+
+TEST(HydrostaticsTool, GzWithoutAnEquilibriumIsMarkedNotZero) {
+  // The box with G 50 m above its keel: GM = T/2 + B^2/(12 T) - KG = -46.33 m. Each heel either
+  // has the wall-sided GZ = sin(phi) (GM + BM tan^2(phi) / 2) (below the deck-edge angle 26.6
+  // deg) or is marked failed with no number; never a 0 that is no GZ at all.
+  const double B = 8, T = 2, KG = 50, BM = B * B / (12 * T), GM = T / 2 + BM - KG;
+  const ToolRun r = run("--hull box:L=40,B=8,D=4 --draft 2 --kg 50 --heel 0,5,10,15,20,25,30,60,90 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto gz = gz_curve(r.out);
+  ASSERT_EQ(gz.size(), 9u) << r.out;
+  int failed = 0;
+  for (const auto& [deg, arm] : gz) {
+    const std::string entry = "{\"heel_deg\":" + std::to_string(static_cast<int>(deg)) + ",";
+    const size_t at = r.out.find(entry);
+    ASSERT_NE(at, std::string::npos) << entry;
+    const std::string obj = r.out.substr(at, r.out.find('}', at) - at);
+    if (std::isnan(arm)) {
+      ++failed;
+      EXPECT_NE(obj.find("\"failed\":true"), std::string::npos) << obj;
+      continue;
+    }
+    EXPECT_NE(obj.find("\"failed\":false"), std::string::npos) << obj;
+    if (deg < 26) {
+      const double phi = shipsim::deg2rad(deg);
+      EXPECT_NEAR(arm, std::sin(phi) * (GM + 0.5 * BM * std::pow(std::tan(phi), 2)), 1e-3) << deg;
+    } else {
+      EXPECT_GT(std::abs(arm), 1.0) << deg << " deg: a box this top-heavy has no GZ near 0";
+    }
+  }
+  ASSERT_GT(failed, 0) << "expected the solver to fail somewhere in 25-90 deg: " << r.out;
+  // The criteria that need a failed heel say so instead of judging a curve with holes (2.2.2
+  // needs 30-90 deg); GM0 needs none.
+  const size_t c222 = r.out.find("\"clause\":\"2.2.2\"");
+  ASSERT_NE(c222, std::string::npos);
+  const std::string crit = r.out.substr(c222, r.out.find('}', c222) - c222);
+  EXPECT_NE(crit.find("\"value\":null"), std::string::npos) << crit;
+  EXPECT_NE(crit.find("\"undetermined\":true"), std::string::npos) << crit;
+  EXPECT_NE(crit.find("\"note\":\"no equilibrium found at "), std::string::npos) << crit;
+  const size_t c224 = r.out.find("\"clause\":\"2.2.4\"");
+  EXPECT_NE(r.out.find("\"undetermined\":false", c224), std::string::npos);
+  // The text: the row blank, and a note below the table.
+  const ToolRun t = run("--hull box:L=40,B=8,D=4 --draft 2 --kg 50 --heel 20,90");
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("     90.00            no equilibrium found\n"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("note: no equilibrium found (free sinkage, constant displacement) at heel 90 "
+                       "deg: GZ is unknown there (left blank), not 0"),
+            std::string::npos)
+      << t.out;
+  EXPECT_NE(t.out.find("undetermined (no equilibrium found at "), std::string::npos) << t.out;
 }
