@@ -9,16 +9,17 @@
 // (capsize_physics.md 1.1) are evaluated on a 1-degree GZ curve to 90 degrees.
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <sstream>
-
 #include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "shipsim/cli.hpp"
 #include "shipsim/hydrostatics.hpp"
 #include "shipsim/json_writer.hpp"
 #include "shipsim/loading.hpp"
 #include "shipsim/mesh_hull.hpp"
+#include "shipsim/ship_state.hpp"
 #include "shipsim/stability_criteria.hpp"
 #include "shipsim/stl_reader.hpp"
 
@@ -72,6 +73,9 @@ std::vector<double> parse_heels(const std::string& text) {
   for (const auto& s : items) out.push_back(number(s));
   return out;
 }
+
+// Set to something (an empty value means the default, as a key left out does).
+bool given(const Config& c, const std::string& key) { return c.is_set(key) && !c.str(key).empty(); }
 
 struct Wave {
   double height = 0, length = 0;
@@ -228,7 +232,109 @@ int main(int argc, char** argv) {
 
     if (cl.check_only) return 0;
     hull::Hydrostatics h(g, lc);
-    const hull::Particulars p = h.particulars();
+    // The mesh integrated over, in hull coordinates (x forward of AP, z above the baseline).
+    const hull::HullMesh& mesh = h.mesh();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& v : mesh.vertices) {
+      const Eigen::Vector3d hv(v.x() + h.cg().x(), v.y(), h.cg().z() - v.z());
+      lo = lo.cwiseMin(hv);
+      hi = hi.cwiseMax(hv);
+    }
+    const double mesh_volume = mesh.enclosed_volume();
+
+    // A condition that cannot float or cannot be is refused in one line naming the key to fix
+    // (exit 2), before anything is printed or written. The keys as the user gave them:
+    const bool g_from_cog = given(base, "ship.cog_mesh_m");
+    const std::string g_key = g_from_cog ? "ship.cog_mesh_m" : "ship.lcg_m";
+    const bool mass_given = !by_draft && !by_volume && given(base, "ship.mass_kg");
+    const std::string mass_key = by_draft ? "--draft" : by_volume ? "--displacement"
+                                 : mass_given ? "ship.mass_kg" : "ship.draft_m";
+    auto refuse = [&](const std::string& key, const std::string& problem) {
+      if (key.rfind("--", 0) == 0) throw ConfigError(key + ": " + problem);
+      if (given(base, key)) base.fail(key, problem);
+      throw ConfigError((cl.config_file.empty() ? std::string() : cl.config_file + ": ") + key +
+                        " = '" + base.str(key) + "' (the default): " + problem);
+    };
+    const double scale = g.surface ? g.surface->frame.scale : 1.0;
+    const std::string cog_units =
+        !g_from_cog ? ""
+        : scale != 1 ? " (ship.cog_mesh_m is in the mesh file's units, times ship.mesh_scale = " +
+                           num(scale) + " to metres)"
+                     : " (ship.cog_mesh_m is in the mesh file's units)";
+    {
+      // Units: the level-keel draft of the mass against the depth, the mesh's enclosed volume
+      // times the water density against the mass.
+      const double depth = g.depth, t0 = lc.draft;
+      const double mass = mass_given ? base.number("ship.mass_kg") : h.mass();
+      const double floats = wave::kWaterDensity * mesh_volume;  // kg, the hull fully immersed
+      const Eigen::Vector3d size = hi - lo;
+      std::ostringstream m;
+      m.precision(6);
+      if (g.surface && size.maxCoeff() > 1000) {
+        m << "the mesh is " << size.x() << " x " << size.y() << " x " << size.z()
+          << " m (no ship is over 1000 m) and encloses " << mesh_volume << " m^3, which floats "
+          << floats << " kg, " << floats / mass << " times the mass " << mass
+          << " kg (draft " << t0 << " m of a depth of " << depth
+          << " m): if the file is in mm, set ship.mesh_scale = " << num(scale * 0.001)
+          << " (file units to metres)";
+        refuse("ship.mesh_scale", m.str());
+      }
+      if (mass_given && t0 < 0.01 * depth) {
+        const double typed = base.number("ship.mass_kg");
+        m << "the hull would float at a draft of " << t0 << " m, " << 100 * t0 / depth
+          << " % of its depth " << depth << " m (its enclosed volume " << mesh_volume
+          << " m^3 floats " << floats << " kg, " << floats / mass
+          << " times this mass): ship.mass_kg is in kg; " << num(typed) << " t is ship.mass_kg = "
+          << num(typed * 1000);
+        refuse("ship.mass_kg", m.str());
+      }
+    }
+    {
+      // G inside the hull's extent fore and aft.
+      const double lcg = h.cg().x();
+      if (!(lcg >= lo.x() && lcg <= hi.x())) {
+        std::ostringstream m;
+        m.precision(6);
+        m << "G is at x = " << lcg << " m forward of AP, outside the hull, which spans x = "
+          << lo.x() << " to " << hi.x() << " m" << cog_units;
+        refuse(g_key, m.str());
+      }
+    }
+    hull::Particulars p;
+    try {
+      p = h.particulars();
+    } catch (const std::runtime_error& e) {
+      refuse(mass_key, std::string("this mass and G have no equilibrium upright (") + e.what() +
+                           "); check it and " + g_key + cog_units);
+    }
+    // Drafts where the waterline meets the verticals (normal to the baseline) at AP (x = 0),
+    // midship and FP (x = Lpp); trim = draft AP - draft FP, positive by the stern.
+    const hull::Equilibrium eq = h.equilibrium();
+    const Eigen::Matrix3d R = body_to_earth(0.0, eq.theta, 0.0);
+    auto draft_at = [&](double x) {
+      return kg + (eq.z + R(2, 0) * (x - h.cg().x())) / R(2, 2);
+    };
+    const double draft_ap = draft_at(0.0), draft_mid = draft_at(0.5 * g.lpp),
+                 draft_fp = draft_at(g.lpp), trim = draft_ap - draft_fp;
+    {
+      std::ostringstream m;
+      m.precision(4);
+      if (std::max(draft_ap, draft_fp) > g.depth) {
+        const bool aft = draft_ap > draft_fp;
+        m << "the hull trims " << std::abs(trim) << " m by the " << (aft ? "stern" : "head")
+          << " and its deck is under water at " << (aft ? "AP" : "FP") << " (draft "
+          << std::max(draft_ap, draft_fp) << " m, depth " << g.depth << " m): G at x = "
+          << h.cg().x() << " m, z = " << kg << " m is too far from the centre of buoyancy at "
+          << "level keel" << cog_units;
+        refuse(g_key, m.str());
+      }
+      if (!(p.bm_m > 0)) {
+        m << "BM = " << p.bm_m << " m at the equilibrium (draft " << p.draft_m << " m, trim "
+          << trim << " m): no floating hull has that; G at x = " << h.cg().x() << " m, z = "
+          << kg << " m" << cog_units;
+        refuse(g_key, m.str());
+      }
+    }
 
     wave::WaveField field;
     double x_g = 0;
@@ -241,10 +347,18 @@ int main(int argc, char** argv) {
                                  0.0, 0.0);
       x_g = h.cg().x() - 0.5 * g.lpp;
     }
-    std::vector<double> gz;
+    // A heel without an equilibrium (free sinkage at constant displacement) has no GZ: it is
+    // marked, not printed as 0.
+    std::vector<std::optional<double>> gz;
+    std::vector<double> failed_heels;
     for (double deg : heels) {
-      gz.push_back(wave ? h.gz_in_waves(deg2rad(deg), free_trim, field, 0.0, x_g, 0.0)
-                        : h.gz(deg2rad(deg), free_trim));
+      try {
+        gz.push_back(wave ? h.gz_in_waves(deg2rad(deg), free_trim, field, 0.0, x_g, 0.0)
+                          : h.gz(deg2rad(deg), free_trim));
+      } catch (const std::runtime_error&) {
+        gz.push_back(std::nullopt);
+        failed_heels.push_back(deg);
+      }
     }
 
     // IMO 2008 IS Code on the calm-water curve (trim held or free as asked).
@@ -253,19 +367,10 @@ int main(int argc, char** argv) {
           try {
             return h.gz(phi, free_trim);
           } catch (const std::runtime_error&) {
-            return std::nan("");  // no equilibrium at this heel: the criteria using it fail
+            return std::nan("");  // no equilibrium at this heel: the criteria using it say so
           }
         },
         p.gm_m);
-    // The mesh integrated over, in hull coordinates (x forward of AP, z above the baseline).
-    const hull::HullMesh& mesh = h.mesh();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (const auto& v : mesh.vertices) {
-      const Eigen::Vector3d hv(v.x() + h.cg().x(), v.y(), h.cg().z() - v.z());
-      lo = lo.cwiseMin(hv);
-      hi = hi.cwiseMax(hv);
-    }
-    const double mesh_volume = mesh.enclosed_volume();
     for (const char* opt : {"write-stl", "write-stl-binary"}) {
       if (!vm.count(opt)) continue;
       std::vector<Eigen::Vector3d> sv;
@@ -288,6 +393,10 @@ int main(int argc, char** argv) {
       j.key("KG_m").value(kg);
       j.key("displacement_m3").value(p.displacement_m3);
       j.key("draft_m").value(p.draft_m);
+      j.key("draft_ap_m").value(draft_ap);
+      j.key("draft_midship_m").value(draft_mid);
+      j.key("draft_fp_m").value(draft_fp);
+      j.key("trim_m").value(trim);
       j.key("waterplane_area_m2").value(p.waterplane_area_m2);
       j.key("KB_m").value(p.kb_m);
       j.key("BM_m").value(p.bm_m);
@@ -328,6 +437,8 @@ int main(int argc, char** argv) {
         j.key("value").value(c.value);
         j.key("limit").value(c.limit);
         j.key("pass").value(c.pass);
+        j.key("undetermined").value(c.undetermined);
+        if (c.undetermined) j.key("note").value(c.note);
         j.end_object();
       }
       j.end_array();
@@ -336,7 +447,8 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < heels.size(); ++i) {
         j.begin_object();
         j.key("heel_deg").value(heels[i]);
-        j.key("gz_m").value(gz[i]);
+        j.key("gz_m").value_or_null(gz[i]);
+        j.key("failed").value(!gz[i]);
         j.end_object();
       }
       j.end_array();
@@ -347,7 +459,11 @@ int main(int argc, char** argv) {
     std::printf("%s (%s), %d stations x %d points per side, KG %.4g m\n", g.name.c_str(),
                 g.source.c_str(), stations, points, kg);
     std::printf("  displacement_m3     %12.4f\n", p.displacement_m3);
-    std::printf("  draft_m             %12.4f\n", p.draft_m);
+    std::printf("  draft_m             %12.4f   (at G, x = LCG)\n", p.draft_m);
+    std::printf("  draft_ap_m          %12.4f   (x = 0)\n", draft_ap);
+    std::printf("  draft_midship_m     %12.4f   (x = Lpp/2)\n", draft_mid);
+    std::printf("  draft_fp_m          %12.4f   (x = Lpp)\n", draft_fp);
+    std::printf("  trim_m              %12.4f   (draft AP - FP, + by the stern)\n", trim);
     std::printf("  waterplane_area_m2  %12.4f\n", p.waterplane_area_m2);
     std::printf("  KB_m                %12.4f\n", p.kb_m);
     std::printf("  BM_m                %12.4f\n", p.bm_m);
@@ -363,8 +479,13 @@ int main(int argc, char** argv) {
     std::printf("IMO 2008 IS Code, Part A 2.2 (calm water, %s trim):\n",
                 free_trim ? "free" : "fixed");
     for (const auto& c : imo.criteria) {
-      std::printf("  %-6s %-46s %9.4f  limit %7.3f  %s\n", c.clause.c_str(), c.name.c_str(),
-                  c.value, c.limit, c.pass ? "pass" : "FAIL");
+      if (c.undetermined) {
+        std::printf("  %-6s %-46s %9s  limit %7.3f  undetermined (%s)\n", c.clause.c_str(),
+                    c.name.c_str(), "", c.limit, c.note.c_str());
+      } else {
+        std::printf("  %-6s %-46s %9.4f  limit %7.3f  %s\n", c.clause.c_str(), c.name.c_str(),
+                    c.value, c.limit, c.pass ? "pass" : "FAIL");
+      }
     }
     if (wave) {
       std::printf("GZ on a wave H %.4g m, L %.4g m, %s at midship; constant displacement, free "
@@ -375,7 +496,20 @@ int main(int argc, char** argv) {
                   free_trim ? " and trim" : ", fixed trim");
     }
     std::printf("  heel_deg      gz_m\n");
-    for (size_t i = 0; i < heels.size(); ++i) std::printf("  %8.2f  %8.4f\n", heels[i], gz[i]);
+    for (size_t i = 0; i < heels.size(); ++i) {
+      if (gz[i]) {
+        std::printf("  %8.2f  %8.4f\n", heels[i], *gz[i]);
+      } else {
+        std::printf("  %8.2f  %8s  no equilibrium found\n", heels[i], "");
+      }
+    }
+    if (!failed_heels.empty()) {
+      std::string list;
+      for (double d : failed_heels) list += (list.empty() ? "" : ", ") + num(d);
+      std::printf("note: no equilibrium found (free sinkage%s, constant displacement) at heel %s "
+                  "deg: GZ is unknown there (left blank), not 0\n",
+                  free_trim ? " and trim" : "", list.c_str());
+    }
     return 0;
   });
 }

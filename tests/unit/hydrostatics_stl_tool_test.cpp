@@ -3,8 +3,10 @@
 // back to the same particulars, and a broken STL as one line with exit status 2.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "run_tool.hpp"
@@ -29,7 +31,145 @@ double number(const std::string& json, const std::string& key) {
 
 const std::string kScenario = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/modified_wigley_stl.ini";
 
+// A box barge L x B x D [m] as an ASCII STL of `per_m` file units a metre (1000: a file in mm):
+// x forward from its aft end, y to port about the centre plane, z up from the keel.
+std::string box_stl(const std::string& name, double L, double B, double D, double per_m) {
+  const double x = L * per_m, y = 0.5 * B * per_m, z = D * per_m;
+  const double v[8][3] = {{0, -y, 0}, {x, -y, 0}, {x, y, 0}, {0, y, 0},
+                          {0, -y, z}, {x, -y, z}, {x, y, z}, {0, y, z}};
+  const int quad[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                          {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};  // outward
+  std::ostringstream s;
+  s.precision(17);
+  s << "solid box\n";
+  for (const auto& q : quad) {
+    for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      s << " facet normal 0 0 0\n  outer loop\n";
+      for (int k : t) s << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+      s << "  endloop\n endfacet\n";
+    }
+  }
+  s << "endsolid box\n";
+  const std::string file = ::testing::TempDir() + "/" + name;
+  std::ofstream(file) << s.str();
+  return file;
+}
+
+// A scenario file with these [ship] lines.
+std::string ship_scenario(const std::string& name, const std::string& ship) {
+  const std::string file = ::testing::TempDir() + "/" + name;
+  std::ofstream(file) << "[ship]\n" << ship;
+  return file;
+}
+
+// The 20 x 8 x 4 m box barge of issue 26, in mm; 328 t floats it at T = m / (rho L B) = 2 m.
+constexpr double kL = 20, kB = 8, kD = 4, kRho = 1025, kMass = kRho * kL * kB * 2;
+
+// The number after "  key " on a line of the tool's text.
+double text_value(const std::string& text, const std::string& key) {
+  const size_t at = text.find("  " + key + " ");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << text;
+    return NAN;
+  }
+  return std::stod(text.substr(at + key.size() + 3));
+}
+
+void expect_refused(const ToolRun& r, const std::string& what, const std::string& names) {
+  EXPECT_EQ(r.status, 2) << what << ": " << r.err << r.out;
+  EXPECT_TRUE(r.out.empty()) << what << ": " << r.out;
+  ASSERT_FALSE(r.err.empty()) << what;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << what << ": not one line: " << r.err;
+  EXPECT_NE(r.err.find(names), std::string::npos) << what << ": " << r.err;
+}
+
 }  // namespace
+
+TEST(HydrostaticsStl, MillimetreBoxBargeGivesTheClosedFormsAndItsDrafts) {
+  const std::string stl = box_stl("barge_mm.stl", kL, kB, kD, 1000);
+  const double T = kMass / (kRho * kL * kB), KG = 3, BM = kB * kB / (12 * T);
+  const ToolRun r = run("--config " + ship_scenario("barge_mm.ini",
+                                                    "hull = " + stl + "\nmesh_scale = 0.001\n"
+                                                    "mass_kg = 328000\ncog_mesh_m = 10000,0,3000\n") +
+                        " --heel 0,10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(number(r.out, "draft_m"), T, 1e-9);
+  EXPECT_NEAR(number(r.out, "KB_m"), T / 2, 1e-9);
+  EXPECT_NEAR(number(r.out, "BM_m"), BM, 1e-6);
+  EXPECT_NEAR(number(r.out, "GM_m"), T / 2 + BM - KG, 1e-6);
+  EXPECT_NEAR(number(r.out, "trim_m"), 0, 1e-9);
+  for (const char* k : {"draft_ap_m", "draft_midship_m", "draft_fp_m"}) {
+    EXPECT_NEAR(number(r.out, k), T, 1e-9) << k;
+  }
+}
+
+TEST(HydrostaticsStl, TrimAndEndDraftsFollowFromTheLcg) {
+  // G 1 m aft of midship. A wall-sided box with drafts TA at AP and TF at FP displaces L B (TA +
+  // TF) / 2 with its centre at x = L (TA + 2 TF) / (3 (TA + TF)) and, normal to the baseline, at
+  // (TA^2 + TA TF + TF^2) / (3 (TA + TF)); with G at that height, B is under G when x = LCG:
+  // TF = 6 T LCG / L - 2 T, TA = 2 T - TF (both exact while the deck and the keel stay wet).
+  const double T = 2, lcg = 9, TF = 6 * T * lcg / kL - 2 * T, TA = 2 * T - TF;  // 1.4, 2.6 m
+  const double KG = (TA * TA + TA * TF + TF * TF) / (3 * (TA + TF));              // 1.03 m
+  const std::string stl = box_stl("barge_trim_mm.stl", kL, kB, kD, 1000);
+  const std::string cog = std::to_string(lcg * 1000) + ",0," + std::to_string(KG * 1000);
+  const std::string scn = ship_scenario("barge_trim.ini", "hull = " + stl +
+                                        "\nmesh_scale = 0.001\nmass_kg = 328000\ncog_mesh_m = " +
+                                        cog + "\n");
+  const ToolRun r = run("--config " + scn + " --heel 0 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(number(r.out, "draft_ap_m"), TA, 1e-6);
+  EXPECT_NEAR(number(r.out, "draft_fp_m"), TF, 1e-6);
+  EXPECT_NEAR(number(r.out, "draft_midship_m"), T, 1e-6);
+  EXPECT_NEAR(number(r.out, "trim_m"), TA - TF, 1e-6);  // 1.2 m by the stern
+  EXPECT_NEAR(number(r.out, "LCB_m"), lcg, 1e-6);
+  // The text says the same.
+  const ToolRun t = run("--config " + scn + " --heel 0");
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NEAR(text_value(t.out, "trim_m"), 1.2, 1e-4) << t.out;
+  EXPECT_NEAR(text_value(t.out, "draft_ap_m"), 2.6, 1e-4) << t.out;
+  EXPECT_NEAR(text_value(t.out, "draft_fp_m"), 1.4, 1e-4) << t.out;
+  EXPECT_NEAR(text_value(t.out, "draft_midship_m"), 2.0, 1e-4) << t.out;
+}
+
+TEST(HydrostaticsStl, ImpossibleEquilibriaAreRefusedNamingTheKey) {
+  const std::string stl = box_stl("barge_mm2.stl", kL, kB, kD, 1000);
+  const std::string mm = "hull = " + stl + "\nmesh_scale = 0.001\nmass_kg = 328000\n";
+  // G typed in metres in a mm mesh: G 10 mm from AP, 3 mm above the keel; it would trim the deck
+  // under water at the stern (a 10 m draft on a 4 m deep hull, BM < 0).
+  expect_refused(run("--config " + ship_scenario("g_in_m.ini", mm + "cog_mesh_m = 10,0,3\n") +
+                     " --heel 0"),
+                 "G in metres in a mm mesh", "ship.cog_mesh_m");
+  // G outside the hull: x = 30 m on a 20 m barge.
+  const ToolRun out = run("--config " + ship_scenario("g_out.ini", mm + "cog_mesh_m = 30000,0,3000\n") +
+                          " --heel 0 --json");
+  expect_refused(out, "G at x = 30 m on a 20 m barge", "ship.cog_mesh_m");
+  EXPECT_NE(out.err.find("outside the hull"), std::string::npos) << out.err;
+  expect_refused(run("--hull box:L=20,B=8,D=4 --draft 2 --kg 1 --set ship.lcg_m=30 --heel 0"),
+                 "built-in box, ship.lcg_m = 30", "ship.lcg_m");
+  expect_refused(run("--hull box:L=20,B=8,D=4 --draft 2 --kg 1 --set ship.lcg_m=-5 --heel 0"),
+                 "built-in box, ship.lcg_m = -5", "ship.lcg_m");
+}
+
+TEST(HydrostaticsStl, WrongUnitsNameTheKeyThatFixesThem) {
+  // A mm mesh read as metres (no ship.mesh_scale): 20 km long, 6.4e11 m^3 against 328 t.
+  const std::string stl = box_stl("barge_mm3.stl", kL, kB, kD, 1000);
+  const ToolRun mm = run("--config " + ship_scenario("no_scale.ini", "hull = " + stl +
+                                                    "\nmass_kg = 328000\ncog_mesh_m = 10000,0,3000\n") +
+                         " --heel 0");
+  expect_refused(mm, "mm mesh without mesh_scale", "ship.mesh_scale");
+  EXPECT_NE(mm.err.find("0.001"), std::string::npos) << mm.err;
+  // A mass typed in tonnes: 328 kg floats the barge at 328 / (1025 x 160) = 2 mm.
+  const ToolRun t = run("--config " + ship_scenario("tonnes.ini", "hull = box:L=20,B=8,D=4\n"
+                                                    "mass_kg = 328\nkg_m = 1.5\n") + " --heel 0");
+  expect_refused(t, "mass in tonnes", "ship.mass_kg");
+  EXPECT_NE(t.err.find("328000"), std::string::npos) << t.err;
+  // The same in kg floats at 2 m = m / (rho L B).
+  const ToolRun kg = run("--config " + ship_scenario("kg.ini", "hull = box:L=20,B=8,D=4\n"
+                                                     "mass_kg = 328000\nkg_m = 1.5\n") +
+                         " --heel 0 --json");
+  ASSERT_EQ(kg.status, 0) << kg.err;
+  EXPECT_NEAR(number(kg.out, "draft_m"), kMass / (kRho * kL * kB), 1e-9);
+}
 
 TEST(HydrostaticsStl, ScenarioGivesHullMassAndG) {
   const ToolRun r = run("--config " + kScenario + " --heel 0,10 --free-trim --json");
