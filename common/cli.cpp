@@ -1,4 +1,5 @@
 #include "shipsim/cli.hpp"
+#include "shipsim/printable.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -47,14 +48,15 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
     for (const std::string* named : {&scenario_opt, &config_opt, &positional}) {
       if (named->empty()) continue;
       if (!cl.config_file.empty() && cl.config_file != *named) {
-        std::cerr << program << ": two scenarios given ('" << cl.config_file << "' and '"
-                  << *named << "'): give one, as --scenario FILE or as the positional argument\n";
+        std::cerr << program << ": two scenarios given ('" << printable(cl.config_file, 200)
+                  << "' and '" << printable(*named, 200)
+                  << "'): give one, as --scenario FILE or as the positional argument\n";
         std::exit(2);
       }
       cl.config_file = *named;
     }
   } catch (const po::error& e) {
-    std::cerr << program << ": " << e.what() << " (see --help)\n";
+    std::cerr << program << ": " << printable(e.what()) << " (see --help)\n";
     std::exit(2);
   }
   if (cl.vm.count("help")) {
@@ -84,7 +86,7 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
     try {
       cl.config = Config::load(cl.config_file, cl.overrides);
     } catch (const ConfigError& e) {
-      std::cerr << program << ": " << e.what() << "\n";
+      std::cerr << program << ": " << printable(e.what()) << "\n";
       std::exit(2);
     }
   }
@@ -112,10 +114,10 @@ int guarded_main(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
   } catch (const ConfigError& e) {
-    std::cerr << program << ": " << e.what() << "\n";
+    std::cerr << program << ": " << printable(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
+    std::cerr << program << ": error: " << printable(e.what()) << "\n";
     return 1;
   }
 }

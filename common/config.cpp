@@ -1,4 +1,5 @@
 #include "shipsim/config.hpp"
+#include "shipsim/printable.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -11,9 +12,57 @@
 #include <boost/program_options.hpp>
 
 namespace shipsim {
+
+std::string printable(const std::string& text, std::size_t max_chars) {
+  std::string out;
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < text.size(); ++chars) {
+    if (chars == max_chars) {
+      out += "...";
+      break;
+    }
+    const auto byte = [&](std::size_t k) {
+      return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u;
+    };
+    const unsigned c = byte(i);
+    // The length of the well-formed UTF-8 sequence starting at i, 0 if there is none (RFC 3629:
+    // no overlong forms, no surrogates, nothing above U+10FFFF; C1 controls U+0080..U+009F are
+    // escaped like C0 ones).
+    std::size_t n = 0;
+    if (c >= 0x20 && c < 0x7f) {
+      n = 1;
+    } else if (c >= 0xc2 && c <= 0xdf) {
+      n = byte(i + 1) >= (c == 0xc2 ? 0xa0u : 0x80u) && byte(i + 1) <= 0xbf ? 2 : 0;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      const unsigned lo = c == 0xe0 ? 0xa0 : 0x80, hi = c == 0xed ? 0x9f : 0xbf;
+      n = byte(i + 1) >= lo && byte(i + 1) <= hi && (byte(i + 2) & 0xc0) == 0x80 ? 3 : 0;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      const unsigned lo = c == 0xf0 ? 0x90 : 0x80, hi = c == 0xf4 ? 0x8f : 0xbf;
+      n = byte(i + 1) >= lo && byte(i + 1) <= hi && (byte(i + 2) & 0xc0) == 0x80 &&
+                  (byte(i + 3) & 0xc0) == 0x80
+              ? 4
+              : 0;
+    }
+    if (n > 0) {
+      out.append(text, i, n);
+      i += n;
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0xf];
+      ++i;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 namespace po = boost::program_options;
+
+// A user's key, value or line as an error echoes it: escaped, and cut after 120 characters.
+std::string shown(const std::string& s) { return printable(s, 120); }
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -523,12 +572,12 @@ void Config::apply(const std::string& key, const std::string& text, const std::s
   const KeySpec* spec = find_spec(key);
   if (!spec) {
     const std::string section = key.substr(0, key.find('.'));
-    throw ConfigError(origin + ": unknown key '" + key + "' (allowed in [" + section +
-                      "]: " + allowed_keys_in(section) + ")");
+    throw ConfigError(origin + ": unknown key '" + shown(key) + "' (allowed in [" +
+                      shown(section) + "]: " + allowed_keys_in(section) + ")");
   }
   const std::string problem = spec->check(text);
   if (!problem.empty()) {
-    throw ConfigError(origin + ": " + key + " = '" + text + "': expected " + problem);
+    throw ConfigError(origin + ": " + key + " = '" + shown(text) + "': expected " + problem);
   }
   values_[key] = Value{text, origin, base_dir, false};
 }
@@ -548,28 +597,29 @@ void Config::parse_ini(const std::string& text, const std::string& origin_name,
     if (t.empty() || t[0] == '#' || t[0] == ';') continue;
     if (t.front() == '[') {
       if (t.back() != ']' || t.size() < 3) {
-        throw ConfigError(where + ": malformed section header '" + t + "' (expected [name])");
+        throw ConfigError(where + ": malformed section header '" + shown(t) +
+                          "' (expected [name])");
       }
       section = trim(t.substr(1, t.size() - 2));
       continue;
     }
     const auto eq = t.find('=');
     if (eq == std::string::npos || trim(t.substr(0, eq)).empty()) {
-      throw ConfigError(where + ": malformed line '" + t +
+      throw ConfigError(where + ": malformed line '" + shown(t) +
                         "' (expected '[section]', 'key = value' or a # comment)");
     }
     if (section.empty()) {
-      throw ConfigError(where + ": key '" + trim(t.substr(0, eq)) +
+      throw ConfigError(where + ": key '" + shown(trim(t.substr(0, eq))) +
                         "' outside any [section]");
     }
     const std::string key = section + "." + trim(t.substr(0, eq));
     if (line_of.count(key)) {
-      throw ConfigError(where + ": key '" + key + "' given twice (first on line " +
+      throw ConfigError(where + ": key '" + shown(key) + "' given twice (first on line " +
                         std::to_string(line_of[key]) + ")");
     }
     if (!find_spec(key)) {
-      throw ConfigError(where + ": unknown key '" + key + "' (allowed in [" + section +
-                        "]: " + allowed_keys_in(section) + ")");
+      throw ConfigError(where + ": unknown key '" + shown(key) + "' (allowed in [" +
+                        shown(section) + "]: " + allowed_keys_in(section) + ")");
     }
     line_of[key] = lineno;
   }
@@ -607,9 +657,9 @@ Config Config::load(const std::string& file, const std::vector<std::string>& ove
     const auto eq = o.find('=');
     const std::string key = trim(o.substr(0, eq));
     if (eq == std::string::npos || key.find('.') == std::string::npos) {
-      throw ConfigError("--set " + o + ": expected section.key=value");
+      throw ConfigError("--set " + shown(o) + ": expected section.key=value");
     }
-    c.apply(key, trim(o.substr(eq + 1)), "--set " + o, std::filesystem::current_path());
+    c.apply(key, trim(o.substr(eq + 1)), "--set " + shown(o), std::filesystem::current_path());
   }
   return c;
 }
@@ -684,7 +734,7 @@ std::filesystem::path default_scenario_dir() {
 std::string Config::origin(const std::string& key) const { return value(key).origin; }
 
 void Config::fail(const std::string& key, const std::string& problem) const {
-  throw ConfigError(origin(key) + ": " + key + " = '" + str(key) + "': " + problem);
+  throw ConfigError(origin(key) + ": " + key + " = '" + shown(str(key)) + "': " + problem);
 }
 
 std::string Config::to_ini() const {

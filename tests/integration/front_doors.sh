@@ -214,6 +214,20 @@ done
 "$LOG" compare "$TMP/wave-launch/run.lcmlog" "$TMP/wave-run/run.lcmlog" --signals wave_elevation,roll --json > "$TMP/wave-cmp.json" 2> "$TMP/wave-cmp.err"
 check "compare --signals wave_elevation works ($(cat "$TMP/wave-cmp.err")), 0 % between transports" \
   holds '.signals.wave_elevation.percent == 0 and .signals.wave_elevation.ref_peak > 0.95' "$TMP/wave-cmp.json"
+# 9. Issue 26. A binary file given as the scenario: one error line with its bytes escaped (\x01,
+# not the raw control characters that split it on a terminal), the long line cut with "...".
+printf '\001\002\033[2J\013\014\r\377' > "$TMP/binary.ini"
+head -c 400 /dev/zero | tr '\0' 'A' >> "$TMP/binary.ini"
+expect_error "a binary file as the scenario" "binary.ini:1: malformed line" "$RUN" "$TMP/binary.ini" --check
+check "binary scenario: its bytes escaped ($(cat -v "$TMP/err"))" grep -qF "'\\x01\\x02\\x1b[2J\\x0b\\x0c\\x0d\\xff" "$TMP/err"
+check "binary scenario: no raw control byte in the line" bash -c "! LC_ALL=C grep -q '[[:cntrl:]]' '$TMP/err'"
+check "binary scenario: the 400-byte line cut ($(wc -c < "$TMP/err") bytes)" \
+  bash -c "grep -qF \"AAA...' (expected\" '$TMP/err' && [ \$(wc -c < '$TMP/err') -lt 400 ]"
+expect_error "a 5000-character --set value" "wave.type = 'xxxx" \
+  "$RUN" --set "wave.type=$(head -c 5000 /dev/zero | tr '\0' x)" --check
+check "a 5000-character --set value: cut ($(wc -c < "$TMP/err") bytes)" \
+  bash -c "grep -qF \"xxx...'\" '$TMP/err' && [ \$(wc -c < '$TMP/err') -lt 1000 ]"
+
 sleep 0.2
 check "no process left behind" [ -z "$(leftover_processes)" ]
 finish

@@ -5,6 +5,7 @@
 
 #include "shipsim/cli.hpp"
 #include "shipsim/config.hpp"
+#include "shipsim/printable.hpp"
 
 using shipsim::Config;
 using shipsim::ConfigError;
@@ -97,4 +98,32 @@ TEST(ForceBusUrl, OtherUrlsAreOneBus) {
                         "udpm://239.255.76.67:x1?ttl=0", "file:///tmp/a.lcmlog?mode=w"}) {
     EXPECT_EQ(shipsim::force_bus_url(u), u) << u;
   }
+}
+
+TEST(Config, ErrorLinesEscapeUnprintableBytesAndCutLongText) {
+  // A binary file given as a scenario: its bytes (controls, an escape sequence, a vertical tab,
+  // a form feed, a carriage return, bytes that are not UTF-8) must not reach the terminal raw.
+  std::string bytes = "\x01\x02\x7f\x1b[2J\x0b\x0c\r\xff\xfe";
+  bytes += std::string(300, 'A');
+  const std::string e = error_of(write_file("binary.ini", bytes));
+  ASSERT_FALSE(e.empty());
+  for (char ch : e) {
+    const auto c = static_cast<unsigned char>(ch);
+    EXPECT_TRUE(c >= 0x20 && c != 0x7f && c < 0x80) << "raw byte " << int(c) << " in: " << e;
+  }
+  EXPECT_NE(e.find("'\\x01\\x02\\x7f\\x1b[2J\\x0b\\x0c"), std::string::npos) << e;
+  EXPECT_NE(e.find("\\xff\\xfe"), std::string::npos) << e;
+  EXPECT_NE(e.find("...' (expected"), std::string::npos) << "cut: " << e;
+  EXPECT_LT(e.size(), 400u) << e;
+  // A long value of --set is cut too, in the origin and in the echo.
+  const std::string v = error_of("", {"wave.type=" + std::string(5000, 'x')});
+  EXPECT_NE(v.find("wave.type = 'xxx"), std::string::npos) << v;
+  EXPECT_NE(v.find("xxx..."), std::string::npos) << v;
+  EXPECT_LT(v.size(), 1000u) << v;
+  // Text that is fine stays as it is: UTF-8 (a degree sign), spaces, punctuation.
+  EXPECT_EQ(shipsim::printable("heel 20\xc2\xb0 = 'a, b' [m]"), "heel 20\xc2\xb0 = 'a, b' [m]");
+  EXPECT_EQ(shipsim::printable("tab\there"), "tab\\x09here");
+  EXPECT_EQ(shipsim::printable("\xc2\x85"), "\\xc2\\x85");  // a C1 control (NEL)
+  EXPECT_EQ(shipsim::printable("abcdef", 3), "abc...");
+  EXPECT_EQ(shipsim::printable("abc", 3), "abc");
 }
