@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "shipsim/campaign_plan.hpp"
 #include "shipsim/campaign_results.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/printable.hpp"
 
 #ifdef SHIPSIM_HAVE_MPI
 #include <mpi.h>
@@ -70,13 +72,17 @@ double seconds_since(Clock::time_point t) {
 // otherwise (logs under Slurm).
 class Progress {
  public:
-  Progress(std::int64_t total, std::int64_t before, bool quiet)
-      : total_(total), before_(before), quiet_(quiet), tty_(isatty(2) != 0) {}
+  // `recorded`: the cases a previous run left, counted in the failures and errors as the final
+  // line counts them (summarize(): an error is not a failure), so the two agree.
+  Progress(std::int64_t total, const std::map<std::int64_t, CaseResult>& recorded, bool quiet)
+      : total_(total), before_(static_cast<std::int64_t>(recorded.size())), quiet_(quiet),
+        tty_(isatty(2) != 0) {
+    for (const auto& [id, r] : recorded) count(r);
+  }
   void add(const CaseResult& r) {
     std::lock_guard<std::mutex> lock(m_);
     ++done_;
-    if (r.failed) ++failures_;
-    if (r.error) ++errors_;
+    count(r);
     const double el = seconds_since(t0_);
     if (quiet_ || (!tty_ && el - last_ < 5)) return;
     last_ = el;
@@ -90,6 +96,13 @@ class Progress {
   std::int64_t done() const { return done_; }
 
  private:
+  void count(const CaseResult& r) {
+    if (r.error) {
+      ++errors_;
+    } else if (r.failed) {
+      ++failures_;
+    }
+  }
   void print(double el) {
     const double per_min = el > 0 ? 60.0 * static_cast<double>(done_) / el : 0;
     const std::int64_t left = total_ - before_ - done_;
@@ -207,20 +220,21 @@ int main(int argc, char** argv) {
     po::store(po::command_line_parser(argc, argv).options(opts).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
-    if (speaker) std::cerr << kProg << ": " << e.what() << " (see --help)\n";
+    if (speaker) std::cerr << kProg << ": " << printable(e.what()) << " (see --help)\n";
     return 2;
   }
   if (vm.count("help")) {
     std::cout << "Usage: " << kProg << " --plan PLAN.ini --out DIR [--json] [--case ID]\n"
               << "Runs every case of a campaign plan (conditions x seeds) in process and estimates\n"
               << "failure probabilities (Clopper-Pearson 95 %) and rates (Poisson 95 %).\n"
-              << "Example: " << kProg << " --plan scenarios/campaigns/following_seas.ini --out out/fs\n"
+              << "Example: " << kProg
+              << " --plan scenarios/campaigns/default_ship_headings.ini --out out/headings\n"
               << "         mpirun -n 4 " << kProg << " --plan PLAN.ini --out DIR   (dynamic scheduling)\n\n"
               << opts << "\n";
     return 0;
   }
   auto bad = [&](const std::string& msg) {
-    if (speaker) std::cerr << kProg << ": " << msg << "\n";
+    if (speaker) std::cerr << kProg << ": " << printable(msg) << "\n";
     return 2;
   };
   if (plan_file.empty()) return bad("--plan PLAN.ini is required (see --help)");
@@ -324,9 +338,10 @@ int main(int argc, char** argv) {
                   << ": cut off a torn last row (an interrupted run); that case runs again\n";
       }
     }
-    const std::int64_t before = store ? static_cast<std::int64_t>(store->recorded().size()) : 0;
     Queue queue(pending, open_error.empty() ? (max_cases >= 0 ? max_cases : INT64_MAX) : 0);
-    Progress progress(static_cast<std::int64_t>(all.size()), before, vm.count("quiet") > 0);
+    const std::map<std::int64_t, CaseResult> none;
+    Progress progress(static_cast<std::int64_t>(all.size()), store ? store->recorded() : none,
+                      vm.count("quiet") > 0);
     Timing timing;
     timing.ranks = size;
     timing.threads_per_rank = threads;
@@ -443,16 +458,34 @@ int main(int argc, char** argv) {
         failures += s.failures;
         errors += s.errors;
       }
+      // Per condition: the failure probability with its Clopper-Pearson 95 % interval.
+      std::size_t width = 9;
+      for (const auto& s : summary) width = std::max(width, s.condition.key.size());
+      std::printf("%-*s  %6s  %8s  %6s  %11s  %s\n", static_cast<int>(width), "condition", "runs",
+                  "failures", "errors", "probability", "95 % interval");
+      for (const auto& s : summary) {
+        if (s.runs == 0) {
+          std::printf("%-*s  %6lld  %8lld  %6lld  %11s  %s\n", static_cast<int>(width),
+                      s.condition.key.c_str(), 0LL, 0LL, static_cast<long long>(s.errors), "",
+                      "(no runs)");
+          continue;
+        }
+        std::printf("%-*s  %6lld  %8lld  %6lld  %11.4f  [%.4f, %.4f]\n", static_cast<int>(width),
+                    s.condition.key.c_str(), static_cast<long long>(s.runs),
+                    static_cast<long long>(s.failures), static_cast<long long>(s.errors),
+                    s.probability, s.probability_ci.lower, s.probability_ci.upper);
+      }
+      std::fflush(stdout);
       std::cout << kProg << ": " << recorded << "/" << all.size() << " cases, " << failures
                 << " failures, " << errors << " errors; " << (dir / "campaign.json").string();
       if (!pngs.empty()) std::cout << ", " << pngs.size() << " plots in " << (dir / "plots").string();
       std::cout << "\n";
     }
   } catch (const ConfigError& e) {
-    std::cerr << kProg << ": " << e.what() << "\n";
+    std::cerr << kProg << ": " << printable(e.what()) << "\n";
     status = 2;
   } catch (const std::exception& e) {
-    std::cerr << kProg << ": error: " << e.what() << "\n";
+    std::cerr << kProg << ": error: " << printable(e.what()) << "\n";
     status = 1;
   }
 #ifdef SHIPSIM_HAVE_MPI

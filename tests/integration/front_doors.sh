@@ -228,6 +228,35 @@ expect_error "a 5000-character --set value" "wave.type = 'xxxx" \
 check "a 5000-character --set value: cut ($(wc -c < "$TMP/err") bytes)" \
   bash -c "grep -qF \"xxx...'\" '$TMP/err' && [ \$(wc -c < '$TMP/err') -lt 1000 ]"
 
+# 10. Issue 26. Campaign output: a complete campaign run again (nothing to run, 16 cases recorded
+# before) ends with a table of the failure probability and its 95 % interval per condition, and
+# its last progress line counts the failures as its final line and campaign.json do.
+CAMPAIGN="$BIN/shipsim-campaign"
+"$CAMPAIGN" --plan "$ROOT/tests/campaign/small.ini" --out "$TMP/camp" --no-plots --quiet > /dev/null 2>&1
+check "campaign small.ini: exit 0" [ $? = 0 ]
+"$CAMPAIGN" --plan "$ROOT/tests/campaign/small.ini" --out "$TMP/camp" --no-plots > "$TMP/camp.out" 2> "$TMP/camp.err"
+progress_f=$(tail -n 1 "$TMP/camp.err" | sed -n 's/.* \([0-9][0-9]*\) failures, .*/\1/p')
+final_f=$(tail -n 1 "$TMP/camp.out" | sed -n 's/.* \([0-9][0-9]*\) failures, .*/\1/p')
+json_f=$(jq '.failures' "$TMP/camp/campaign.json")
+check "campaign rerun: failures in the last progress line ($progress_f), the final line ($final_f), campaign.json ($json_f) agree" \
+  bash -c "[ -n '$final_f' ] && [ '$progress_f' = '$final_f' ] && [ '$final_f' = '$json_f' ] && [ '$json_f' -gt 0 ]"
+check "campaign: a table header" grep -q '^condition  *runs  *failures  *errors  *probability  *95 % interval$' "$TMP/camp.out"
+# Each condition's row: runs, failures, p = k/n, and the Clopper-Pearson interval, exact at k = 0
+# ([0, 1 - 0.025^(1/n)]) and k = n ([0.025^(1/n), 1]), else as campaign.json gives it.
+jq -r '.conditions[] | [.runs, .failures, .probability_ci95[0], .probability_ci95[1]] | @tsv' \
+  "$TMP/camp/campaign.json" > "$TMP/camp.expect"
+check "campaign: one row per condition (4) with k/n and its 95 % interval" awk '
+  FNR == NR { n[NR] = $1; k[NR] = $2; lo[NR] = $3; hi[NR] = $4; next }
+  /^condition / { on = 1; next }
+  on && /\[/ { i++; gsub(/[\[\],]/, " "); p = k[i] / n[i]
+    l = k[i] == 0 ? 0 : k[i] == n[i] ? 0.025 ^ (1 / n[i]) : lo[i]
+    h = k[i] == n[i] ? 1 : k[i] == 0 ? 1 - 0.025 ^ (1 / n[i]) : hi[i]
+    if ($2 != n[i] || $3 != k[i] || sprintf("%.4f", p) != $5 || sprintf("%.4f", l) != $6 ||
+        sprintf("%.4f", h) != $7) bad++ }
+  END { exit !(i == 4 && bad == 0) }' "$TMP/camp.expect" "$TMP/camp.out"
+example=$("$CAMPAIGN" --help | sed -n 's/^Example: shipsim-campaign --plan \([^ ]*\) .*/\1/p')
+check "campaign --help: the example plan '$example' exists" bash -c "[ -n '$example' ] && [ -f '$ROOT/$example' ]"
+
 sleep 0.2
 check "no process left behind" [ -z "$(leftover_processes)" ]
 finish
