@@ -319,13 +319,15 @@ int main(int argc, char** argv) {
     {
       std::ostringstream m;
       m.precision(4);
-      if (std::max(draft_ap, draft_fp) > g.depth) {
+      // The top of the hull (its deck, or a forecastle or bulwark above it) is hi.z().
+      if (std::max(draft_ap, draft_fp) > hi.z()) {
         const bool aft = draft_ap > draft_fp;
-        m << "the hull trims " << std::abs(trim) << " m by the " << (aft ? "stern" : "head")
-          << " and its deck is under water at " << (aft ? "AP" : "FP") << " (draft "
-          << std::max(draft_ap, draft_fp) << " m, depth " << g.depth << " m): G at x = "
-          << h.cg().x() << " m, z = " << kg << " m is too far from the centre of buoyancy at "
-          << "level keel" << cog_units;
+        m << "the hull trims " << std::abs(trim) << " m (" << std::abs(rad2deg(eq.theta))
+          << " deg) by the " << (aft ? "stern" : "head") << " and is under water at "
+          << (aft ? "AP" : "FP") << " (draft " << std::max(draft_ap, draft_fp)
+          << " m, the hull's top " << hi.z() << " m above its keel): G at x = " << h.cg().x()
+          << " m, z = " << kg << " m is too far from the centre of buoyancy at level keel"
+          << cog_units;
         refuse(g_key, m.str());
       }
       if (!(p.bm_m > 0)) {
