@@ -120,6 +120,39 @@ std::function<std::string(const std::string&)> numbers(std::size_t n, bool non_n
                          ", or empty";
   };
 }
+// Empty, or exactly 3 comma-separated numbers, each > 0 (`positive_only`) or >= 0.
+std::function<std::string(const std::string&)> three_numbers(bool positive_only,
+                                                            const std::string& what) {
+  return [=](const std::string& s) -> std::string {
+    if (s.empty()) return "";
+    std::vector<std::string> items;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) items.push_back(trim(item));
+    bool ok = items.size() == 3 && s.back() != ',';
+    for (const auto& it : items) {
+      double v = 0;
+      ok = ok && parse_double(it, v) && (positive_only ? v > 0 : v >= 0);
+    }
+    return ok ? "" : std::string("3 comma-separated numbers ") + (positive_only ? "> 0 " : ">= 0 ") +
+                         what + ", or empty";
+  };
+}
+// Empty, or a comma list of degrees of freedom (surge, sway, heave, roll, pitch, yaw).
+std::function<std::string(const std::string&)> dof_list() {
+  return [](const std::string& s) -> std::string {
+    static const std::vector<std::string> allowed = {"surge", "sway", "heave",
+                                                     "roll",  "pitch", "yaw"};
+    if (s.empty()) return "";
+    std::stringstream ss(s);
+    std::string item;
+    bool ok = s.back() != ',';
+    while (std::getline(ss, item, ',')) {
+      ok = ok && std::find(allowed.begin(), allowed.end(), trim(item)) != allowed.end();
+    }
+    return ok ? "" : "a comma list of: surge, sway, heave, roll, pitch, yaw, or empty for none";
+  };
+}
 std::function<std::string(const std::string&)> any_text() {
   return [](const std::string&) { return std::string(); };
 }
@@ -274,6 +307,21 @@ std::vector<KeySpec> build_schema() {
        "waterline as a fraction of the draft: its roll moment is K = -z_H Y [-] (0.33-0.35 from "
        "two published 4-DOF data sets, capsize_physics.md 3)",
        number_in(0, 1, false, false)},
+      // Holding the ship as a tank does (issue 23; shipsim/station_keeping.hpp).
+      {"ship.blocked_dofs", "",
+       "degrees of freedom held at their initial values, velocity and acceleration zero (a comma "
+       "list of surge, sway, heave, roll, pitch, yaw; a blocked surge or roll needs "
+       "initial.speed_mps or initial.roll_rate_degps = 0); empty: all free",
+       dof_list()},
+      {"station_keeping.period_s", "",
+       "soft horizontal restraint holding the initial position and heading (earth frame): natural "
+       "periods Tx,Ty,Tpsi [s] of earth x, y and heading, k = (m + A)(2 pi / T)^2 with the mass "
+       "and added mass of that mode (I_zz + A66 for the heading); empty: free",
+       three_numbers(true, "Tx,Ty,Tpsi [s]")},
+      {"station_keeping.damping_ratio", "",
+       "the restraint's damping, fractions of critical zx,zy,zpsi: c = 2 zeta sqrt(k (m + A)) "
+       "[-] (with station_keeping.period_s); empty: 0,0,0",
+       three_numbers(false, "zx,zy,zpsi [-]")},
       {"forces.orbital_velocity", "on",
        "on: the rudder and the propeller see the incident wave's orbital velocity at the rudder, "
        "the hull's manoeuvring forces its surge component at the lateral-force point (the "

@@ -17,6 +17,26 @@ ShipDynamics::ShipDynamics(const HullProperties& props, ForceSource& forces)
   mass_offdiag_.diagonal().setZero();
 }
 
+void ShipDynamics::set_blocked_dofs(const std::array<bool, 6>& blocked) {
+  blocked_ = blocked;
+  any_blocked_ = false;
+  for (bool b : blocked_) any_blocked_ = any_blocked_ || b;
+  if (any_blocked_) reduced_lu_.compute(reduce(rigid_body_mass_ + props_.added_mass));
+}
+
+// M with each blocked row and column replaced by the identity's: with the blocked entries of the
+// right-hand side 0, M' a = rhs gives a_b = 0 and M_ff a_f = rhs_f, the constrained system.
+Matrix6 ShipDynamics::reduce(const Matrix6& M) const {
+  Matrix6 r = M;
+  for (int j = 0; j < 6; ++j) {
+    if (!blocked_[static_cast<std::size_t>(j)]) continue;
+    r.row(j).setZero();
+    r.col(j).setZero();
+    r(j, j) = 1;
+  }
+  return r;
+}
+
 double ShipDynamics::lagged_spectral_radius() const {
   // Gelfand's formula rho(J) = lim ||J^k||^(1/k) with k = 2^m by normalised repeated squaring:
   // P_m = J^(2^m) = exp(L_m) A_m with ||A_m|| = 1, so L_{m+1} = 2 L_m + ln ||A_m^2||. At
@@ -57,21 +77,41 @@ void ShipDynamics::rhs(int n, const double* t, const Eigen::Ref<const ode::Mat>&
     Vector6 rhs6 = tau_.col(i).head<6>();
     rhs6.head<3>() -= m * w.cross(v);
     rhs6.tail<3>() -= w.cross(props_.inertia * w);
+    if (restraint_) rhs6 += restraint_->body_load(y);
+    if (any_blocked_) {
+      for (int j = 0; j < 6; ++j) {
+        if (blocked_[static_cast<std::size_t>(j)]) rhs6(j) = 0;
+      }
+    }
     if (varies) {  // M_RB + A(q) of this state: symmetric positive definite (immersed_added_mass)
       const Matrix6 M = rigid_body_mass_ + unpack_upper_triangle(added_.col(i).data());
       if (form_ == AddedMassForm::kLaggedRhs) {
         Matrix6 offdiag = M;
         offdiag.diagonal().setZero();
         last_accel_ = (rhs6 - offdiag * last_accel_).cwiseQuotient(M.diagonal());
+        zero_blocked(last_accel_);
         f.segment<6>(idx::nu) = last_accel_;
+      } else if (any_blocked_) {
+        f.segment<6>(idx::nu) = Eigen::LLT<Matrix6>(reduce(M)).solve(rhs6);
       } else {
         f.segment<6>(idx::nu) = Eigen::LLT<Matrix6>(M).solve(rhs6);
       }
     } else if (form_ == AddedMassForm::kLaggedRhs) {
+      // Jacobi on the full system with the blocked accelerations held at 0 is Jacobi on M_ff.
       last_accel_ = (rhs6 - mass_offdiag_ * last_accel_).cwiseQuotient(mass_diag_);
+      zero_blocked(last_accel_);
       f.segment<6>(idx::nu) = last_accel_;
+    } else if (any_blocked_) {
+      f.segment<6>(idx::nu) = reduced_lu_.solve(rhs6);
     } else {
       f.segment<6>(idx::nu) = mass_lu_.solve(rhs6);
+    }
+    if (any_blocked_) {
+      for (int j = 0; j < 6; ++j) {
+        if (!blocked_[static_cast<std::size_t>(j)]) continue;
+        f(idx::eta + j) = 0;
+        f(idx::nu + j) = 0;  // exactly: the solve gives 0 up to rounding of the identity rows
+      }
     }
     const double target = std::clamp(delta_c_, -max_angle, max_angle);
     f(idx::delta) = std::clamp((target - y(idx::delta)) / T, -max_rate, max_rate);

@@ -45,6 +45,21 @@ RunSettings RunSettings::from_config(const Config& c) {
                            : ode::SolverOptions::Iteration::kNewton;
   s.solver.max_iterations = static_cast<int>(c.integer("integrator.max_iterations"));
   s.lagged_added_mass = c.str("forces.added_mass_form") == "lagged-rhs";
+  s.station_keeping = StationKeeping::from_config(c);
+  if (!s.station_keeping.on && !c.str("station_keeping.damping_ratio").empty()) {
+    c.fail("station_keeping.damping_ratio",
+           "needs station_keeping.period_s (the restraint's natural periods Tx,Ty,Tpsi)");
+  }
+  s.blocked_dofs = parse_blocked_dofs(c.str("ship.blocked_dofs"));
+  // A blocked DOF starts at rest and stays there: the only initial velocities a scenario sets
+  // are the surge speed and the roll rate.
+  if (s.blocked_dofs[0] && c.number("initial.speed_mps") != 0) {
+    c.fail("ship.blocked_dofs", "surge is blocked, so it is held at rest: set initial.speed_mps = 0");
+  }
+  if (s.blocked_dofs[3] && c.number("initial.roll_rate_degps") != 0) {
+    c.fail("ship.blocked_dofs",
+           "roll is blocked, so it is held at rest: set initial.roll_rate_degps = 0");
+  }
   s.solver.newton_tol = c.optional_number("integrator.newton_tol").value_or(0);
   s.solver.stiffness_detection = c.str("integrator.stiffness_detection") == "on";
   s.solver.stiffness_threshold = c.optional_number("integrator.stiffness_threshold").value_or(0);
@@ -125,6 +140,11 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
     integ->set_adaptive(s.rtol, s.atol, s.h);
   }
   const ode::Vec y0 = initial_state(config, props);
+  if (s.station_keeping.on) {
+    dynamics.set_restraint(
+        Restraint::make(s.station_keeping, props, y0(idx::x), y0(idx::y), y0(idx::psi)));
+  }
+  dynamics.set_blocked_dofs(s.blocked_dofs);
   integ->initialize(dynamics, s.t0, y0);
 
   recorder.run_info(s, config);

@@ -21,6 +21,8 @@
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/station_keeping.hpp"
+#include "hull_properties_message.hpp"
 #include "wire_check.hpp"
 
 namespace shipsim::logs {
@@ -319,6 +321,46 @@ Summary summarize(const std::string& path) {
       const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
       s.t_end_s = c.number("integrator.t_end");
       if (c.str("autopilot.law") == "zigzag") s.zigzag = zigzag_summary(c, heading, commands, lpp);
+      const StationKeeping sk = StationKeeping::from_config(c);
+      HullProperties props;
+      if (sk.on && hull && !track.empty() && from_message(*hull, props)) {
+        const auto state_of = [](const ship_state_t& st) {
+          StateVector y = StateVector::Zero();
+          for (int i = 0; i < 6; ++i) {
+            y(idx::eta + i) = st.eta[i];
+            y(idx::nu + i) = st.nu[i];
+          }
+          return y;
+        };
+        const StateVector first = state_of(track.begin()->second);
+        const Restraint r =
+            Restraint::make(sk, props, first(idx::x), first(idx::y), first(idx::psi));
+        Summary::StationKeeping out;
+        out.k_x = r.k(0);
+        out.k_y = r.k(1);
+        out.k_psi = r.k(2);
+        Eigen::Vector3d off_sum = Eigen::Vector3d::Zero(), load_sum = Eigen::Vector3d::Zero();
+        Eigen::Vector3d off_max = Eigen::Vector3d::Zero();
+        for (const auto& [seq, st] : track) {
+          const StateVector y = state_of(st);
+          const Eigen::Vector3d off = r.offsets(y);
+          off_sum += off;
+          off_max = off_max.cwiseMax(off.cwiseAbs());
+          load_sum += r.earth_load(y);
+          ++out.samples;
+        }
+        const double n = static_cast<double>(out.samples);
+        out.mean_x_m = off_sum(0) / n;
+        out.mean_y_m = off_sum(1) / n;
+        out.mean_heading_deg = rad2deg(off_sum(2) / n);
+        out.max_abs_x_m = off_max(0);
+        out.max_abs_y_m = off_max(1);
+        out.max_abs_heading_deg = rad2deg(off_max(2));
+        out.mean_force_x_n = load_sum(0) / n;
+        out.mean_force_y_n = load_sum(1) / n;
+        out.mean_moment_n_nm = load_sum(2) / n;
+        s.station_keeping = out;
+      }
     } catch (const ConfigError&) {
       s.t_end_s = 0;  // a log of another version: keep what we can
     }
@@ -479,6 +521,27 @@ void write_json(const Summary& s, std::ostream& out) {
   } else {
     j.null();
   }
+  j.key("station_keeping");
+  if (s.station_keeping) {
+    const auto& k = *s.station_keeping;
+    j.begin_object();
+    j.key("samples").value(k.samples);
+    j.key("mean_x_offset_m").value(k.mean_x_m);
+    j.key("mean_y_offset_m").value(k.mean_y_m);
+    j.key("mean_heading_offset_deg").value(k.mean_heading_deg);
+    j.key("max_abs_x_offset_m").value(k.max_abs_x_m);
+    j.key("max_abs_y_offset_m").value(k.max_abs_y_m);
+    j.key("max_abs_heading_offset_deg").value(k.max_abs_heading_deg);
+    j.key("mean_force_x_n").value(k.mean_force_x_n);
+    j.key("mean_force_y_n").value(k.mean_force_y_n);
+    j.key("mean_yaw_moment_nm").value(k.mean_moment_n_nm);
+    j.key("stiffness_x_npm").value(k.k_x);
+    j.key("stiffness_y_npm").value(k.k_y);
+    j.key("stiffness_yaw_nmprad").value(k.k_psi);
+    j.end_object();
+  } else {
+    j.null();
+  }
   j.key("realtime");
   if (s.realtime) {
     j.begin_object();
@@ -585,6 +648,16 @@ void write_text(const Summary& s, std::ostream& out) {
         << opt(z.imo_first_limit_deg, "%.1f") << "), second " << opt(z.second_overshoot_deg, "%.2f")
         << " deg at t = " << opt(z.second_overshoot_t_s, "%.1f") << " s (IMO limit "
         << opt(z.imo_second_limit_deg, "%.1f") << ")\n";
+  }
+  if (s.station_keeping) {
+    const auto& k = *s.station_keeping;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "restraint   mean offset x %.3f y %.3f m, heading %.3f deg (max |.| %.3f, %.3f m, "
+                  "%.3f deg); mean force x %.1f y %.1f N, yaw moment %.1f N m (earth frame)\n",
+                  k.mean_x_m, k.mean_y_m, k.mean_heading_deg, k.max_abs_x_m, k.max_abs_y_m,
+                  k.max_abs_heading_deg, k.mean_force_x_n, k.mean_force_y_n, k.mean_moment_n_nm);
+    out << line;
   }
   out << "force calls " << s.force_round_trips << "\n";
   if (s.last_stats) {

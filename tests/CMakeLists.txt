@@ -37,6 +37,11 @@ shipsim_unit_test(ship_test unit/sign_conventions_test.cpp unit/hull_linear_mode
 target_link_libraries(ship_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
 target_include_directories(ship_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
 
+# Holding the ship as a tank does: [station_keeping] and ship.blocked_dofs (issue 23).
+shipsim_unit_test(station_keeping_test unit/station_keeping_test.cpp)
+target_link_libraries(station_keeping_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
+target_include_directories(station_keeping_test PRIVATE ${PROJECT_SOURCE_DIR}/integrator/run ${PROJECT_SOURCE_DIR}/integrator/node)
+
 # The heading laws (PID, anti-windup, zig-zag, schedules) and the zig-zag manoeuvres of the ship.
 shipsim_unit_test(autopilot_test unit/autopilot_test.cpp)
 target_link_libraries(autopilot_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)

@@ -11,7 +11,9 @@
 // each control interval.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +23,7 @@
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/ode_problem.hpp"
 #include "shipsim/ship_state.hpp"
+#include "shipsim/station_keeping.hpp"
 
 namespace shipsim {
 
@@ -87,6 +90,15 @@ class ShipDynamics final : public ode::Problem {
   // form diverges (> 1).
   double lagged_spectral_radius() const;
   double rudder_command() const { return delta_c_; }
+  // [station_keeping]: the restraint's load (body axes) is added to tau.
+  void set_restraint(const Restraint& r) { restraint_ = r; }
+  // ship.blocked_dofs: blocked[i] holds DOF i (nu row i, eta row i) where it is: its
+  // acceleration is 0 and the free accelerations solve the reduced system M_ff a_f = rhs_f (the
+  // blocked DOFs' coupling added mass does not leak into them); its eta rate is 0 too, so the
+  // coordinate stays exactly at its initial value (the kinematic coupling J(eta) nu of the free
+  // DOFs into a blocked coordinate is dropped, exact for small angles). Its velocity stays at its
+  // initial value, which the caller makes 0 (RunSettings::from_config).
+  void set_blocked_dofs(const std::array<bool, 6>& blocked);
 
  private:
   HullProperties props_;
@@ -99,6 +111,17 @@ class ShipDynamics final : public ode::Problem {
   AddedMassForm form_ = AddedMassForm::kMassMatrix;
   ForceMatrix tau_;
   double delta_c_ = 0;
+  std::optional<Restraint> restraint_;
+  std::array<bool, 6> blocked_{};
+  bool any_blocked_ = false;
+  Eigen::PartialPivLU<Matrix6> reduced_lu_;  // the constant M with blocked rows/columns -> I
+  Matrix6 reduce(const Matrix6& M) const;
+  void zero_blocked(Vector6& a) const {
+    if (!any_blocked_) return;
+    for (int j = 0; j < 6; ++j) {
+      if (blocked_[static_cast<std::size_t>(j)]) a(j) = 0;
+    }
+  }
 };
 
 }  // namespace shipsim

@@ -9,6 +9,7 @@
 // waiting; every interval that ends after the next instant's due time is reported with its lateness.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -19,6 +20,7 @@
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/integrator.hpp"
 #include "shipsim/ship_dynamics.hpp"
+#include "shipsim/station_keeping.hpp"
 
 namespace shipsim {
 
@@ -32,6 +34,10 @@ struct RunSettings {
   double realtime_factor = 0;  // run.realtime_factor: 0 lock-step, else simulated s per wall s
   ode::SolverOptions solver;
   bool lagged_added_mass = false;  // forces.added_mass_form = lagged-rhs (ShipDynamics)
+  // [station_keeping] and ship.blocked_dofs (shipsim/station_keeping.hpp): off and none by
+  // default, and then the dynamics are untouched.
+  StationKeeping station_keeping;
+  std::array<bool, 6> blocked_dofs{};
   // Asked at every step and every control instant: true ends the run at once with an
   // "interrupted" event (SIGINT/SIGTERM in shipsim-run and shipsim-integrator), the log kept.
   std::function<bool()> interrupted;

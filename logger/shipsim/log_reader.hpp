@@ -95,6 +95,17 @@ struct Summary {
     std::optional<double> imo_first_limit_deg, imo_second_limit_deg;  // 10/10 and 20/20 only
   };
   std::optional<ZigZag> zigzag;
+  // [station_keeping] on (absent otherwise): the restraint recomputed from the states with the
+  // integrator's own functions (shipsim/station_keeping.hpp), the scenario and HULL_PROPERTIES;
+  // means over the logged states (a uniform output grid), offsets from state 0.
+  struct StationKeeping {
+    std::int64_t samples = 0;
+    double mean_x_m = 0, mean_y_m = 0, mean_heading_deg = 0;  // offsets x - x0, y - y0, psi - psi0
+    double max_abs_x_m = 0, max_abs_y_m = 0, max_abs_heading_deg = 0;
+    double mean_force_x_n = 0, mean_force_y_n = 0, mean_moment_n_nm = 0;  // earth frame
+    double k_x = 0, k_y = 0, k_psi = 0;  // [N/m, N/m, N m/rad]
+  };
+  std::optional<StationKeeping> station_keeping;
 };
 
 // Throws ConfigError for a file that is not an LCM log (a non-empty file whose first bytes are

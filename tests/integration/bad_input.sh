@@ -17,6 +17,15 @@ for tool in launch run; do
     "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set integrator.method=euler
   expect_error "$tool broken hull file" "$TMP/broken.hull:9: expected an offset" \
     "${cmd[@]}" $flag "$TMP/broken_hull.ini"
+  # [station_keeping] and ship.blocked_dofs (issue 23)
+  expect_error "$tool two periods" "station_keeping.period_s = '30,30': expected 3 comma-separated numbers > 0" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set station_keeping.period_s=30,30
+  expect_error "$tool negative period" "station_keeping.period_s = '30,-1,30': expected 3 comma-separated numbers > 0" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set station_keeping.period_s=30,-1,30
+  expect_error "$tool unknown dof" "ship.blocked_dofs = 'roll,twist': expected a comma list of: surge, sway, heave, roll, pitch, yaw" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set ship.blocked_dofs=roll,twist
+  expect_error "$tool blocked surge under way" "ship.blocked_dofs = 'surge': surge is blocked" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set ship.blocked_dofs=surge
   check "$tool: no output directory was written" [ ! -e "$TMP/out-$tool" ]
 done
 expect_error "launch unknown option" "unknown option '--frobnicate'" "$LAUNCH" --frobnicate

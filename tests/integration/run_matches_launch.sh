@@ -46,4 +46,25 @@ for m in $methods; do
 done
 # fixed: all but the CVODE pair; adaptive: all but rk4 and kaps-rentrop-paper
 check "both modes of nearly every method compared ($tested runs)" [ "$tested" -ge 26 ]
+
+# Holding the ship as a tank does (issue 23): the beam sea at zero speed with the soft restraint
+# and roll and pitch blocked, 20 s, in process and over the network; the same restraint summary.
+scenario_copy "$ROOT/scenarios/beam_sea.ini" "$TMP/beam_sea.ini"
+sets=(--set initial.speed_mps=0 --set autopilot.law=fixed --set integrator.t_end=20
+      --set station_keeping.period_s=30,25,40 --set station_keeping.damping_ratio=0.2,0.1,0.3
+      --set ship.blocked_dofs=pitch,roll)
+"$BIN/shipsim-run" --config "$TMP/beam_sea.ini" "${sets[@]}" --out "$TMP/inproc-sk" > /dev/null
+check "station keeping: shipsim-run exit status 0" [ $? = 0 ]
+"$LAUNCH" --scenario "$TMP/beam_sea.ini" "${sets[@]}" --out "$TMP/lcm-sk" > /dev/null
+check "station keeping: shipsim-launch exit status 0" [ $? = 0 ]
+"$BIN/shipsim-log" csv "$TMP/inproc-sk/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/a.csv"
+"$BIN/shipsim-log" csv "$TMP/lcm-sk/run.lcmlog" --channel SHIPSIM_STATE | awk -F, '!seen[$1]++' > "$TMP/b.csv"
+check "station keeping: 201 states" [ "$(wc -l < "$TMP/a.csv")" = 202 ]
+check "station keeping and blocked dofs: bit-identical" cmp -s "$TMP/a.csv" "$TMP/b.csv"
+check "station keeping: the roll column never moves" \
+  [ "$(awk -F, 'NR > 1 { print $6 }' "$TMP/a.csv" | sort -u | wc -l)" = 1 ]
+"$BIN/shipsim-log" summary "$TMP/inproc-sk/run.lcmlog" | grep '^restraint' > "$TMP/sk-a.txt"
+"$BIN/shipsim-log" summary "$TMP/lcm-sk/run.lcmlog" | grep '^restraint' > "$TMP/sk-b.txt"
+check "station keeping: the summary reports the restraint ($(cat "$TMP/sk-a.txt"))" [ -s "$TMP/sk-a.txt" ]
+check "station keeping: the same restraint summary both ways" cmp -s "$TMP/sk-a.txt" "$TMP/sk-b.txt"
 finish

@@ -70,6 +70,30 @@ TEST(Config, BadValuesSayWhatIsAllowed) {
   EXPECT_NE(error_of(f).find("given twice"), std::string::npos);
 }
 
+// [station_keeping] and ship.blocked_dofs (issue 23): one line naming the key and what is allowed.
+TEST(Config, StationKeepingAndBlockedDofsSayWhatIsAllowed) {
+  const auto one_line = [](const std::string& e, const std::string& key, const std::string& want) {
+    EXPECT_NE(e.find(key), std::string::npos) << e;
+    EXPECT_NE(e.find(want), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  };
+  one_line(error_of("", {"station_keeping.period_s=30,30"}), "station_keeping.period_s",
+           "3 comma-separated numbers > 0 Tx,Ty,Tpsi [s]");
+  one_line(error_of("", {"station_keeping.period_s=30,-30,30"}), "station_keeping.period_s",
+           "numbers > 0");
+  one_line(error_of("", {"station_keeping.period_s=30,0,30"}), "station_keeping.period_s",
+           "numbers > 0");
+  one_line(error_of("", {"station_keeping.period_s=30,30,30,"}), "station_keeping.period_s",
+           "3 comma-separated");
+  one_line(error_of("", {"station_keeping.damping_ratio=0.1,-0.1,0.1"}),
+           "station_keeping.damping_ratio", "numbers >= 0");
+  one_line(error_of("", {"ship.blocked_dofs=roll,twist"}), "ship.blocked_dofs",
+           "a comma list of: surge, sway, heave, roll, pitch, yaw");
+  EXPECT_EQ(error_of("", {"station_keeping.period_s= 30, 20 ,60",
+                          "station_keeping.damping_ratio=0,0.1,0.2", "ship.blocked_dofs=roll, heave"}),
+            "");
+}
+
 TEST(Config, ResolvedIniReloadsToTheSameValues) {
   const Config a = Config::load("", {"wave.height_m=3.5", "integrator.method=merson"});
   const Config b = Config::from_ini_text(a.to_ini(), "roundtrip");
