@@ -452,6 +452,10 @@ std::vector<KeySpec> build_schema() {
        one_of({"starboard", "port"})},
       {"autopilot.zigzag_start_s", "0",
        "zigzag: time of the first rudder execute, rudder amidships before [s]", non_negative()},
+      {"autopilot.sample_s", "",
+       "the autopilot's sample interval: it answers the states at each multiple [s], a whole "
+       "multiple of integrator.output_dt; empty: integrator.output_dt",
+       optional_positive("integrator.output_dt")},
       {"autopilot.kp", "1.0", "heading gain: delta_c = -kp (psi - psi_ref) - kd r [-]",
        any_number()},
       {"autopilot.kd", "1.0", "yaw-rate gain [s]", any_number()},
@@ -515,7 +519,8 @@ std::vector<KeySpec> build_schema() {
        "stability boundary [-]",
        number_in(0, 1, true, true)},
       {"integrator.output_dt", "0.1",
-       "control and output interval: STATE, RUDDER_CMD and SOLVER_STATS at each multiple [s]",
+       "output interval, and the autopilot's unless autopilot.sample_s is set: STATE and "
+       "SOLVER_STATS at each multiple, RUDDER_CMD at each control instant [s]",
        positive()},
 
       {"run.capsize_roll_deg", "70", "capsize is declared when |roll| exceeds this [deg]",

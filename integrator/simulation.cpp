@@ -1,5 +1,6 @@
 #include "shipsim/simulation.hpp"
 
+#include "shipsim/control_grid.hpp"
 #include "shipsim/method_registry.hpp"
 #include "shipsim/realtime_pacer.hpp"
 
@@ -103,6 +104,17 @@ RunSettings RunSettings::from_config(const Config& c) {
     c.fail("integrator.output_dt", "must be a whole multiple of integrator.h = " +
                                        c.str("integrator.h") + " in fixed-step mode");
   }
+  s.sample_s = autopilot_sample_s(c);
+  if (!c.str("autopilot.sample_s").empty()) {
+    // The autopilot answers logged states (its RUDDER_CMD carries the seq of the STATE it
+    // answers), so its instants must be output instants.
+    if (s.sample_s < s.output_dt * (1 - 1e-9) || !on_grid(s.sample_s, s.output_dt)) {
+      c.fail("autopilot.sample_s", "must be a whole multiple of integrator.output_dt = " +
+                                       c.str("integrator.output_dt") +
+                                       " (the autopilot answers logged states)");
+    }
+    s.control_every = shipsim::control_every(c);
+  }
   if (s.fixed && !on_grid(s.t_end, s.h)) {
     c.fail("integrator.t_end",
            "must be a whole multiple of integrator.h = " + c.str("integrator.h") +
@@ -182,6 +194,8 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
     recorder.event({RunEvent::kInterrupted, true, integ->time(), "integrator", result.error});
   };
   std::string node = "integrator";
+  double held_command = 0;
+  std::int64_t held_seq = 0;
   try {
     for (std::int64_t k = 0;; ++k) {
       sample.seq = k;
@@ -205,20 +219,26 @@ RunResult run_simulation(const RunSettings& s, const Config& config, const HullP
         break;
       }
       node = "autopilot";
-      double delta_c = 0;
-      std::int64_t rudder_seq = k;
-      if (pacer && pacer->started()) {
+      double delta_c = held_command;
+      std::int64_t rudder_seq = held_seq;
+      const bool control = k % s.control_every == 0;
+      if (!control) {
+        rudder.hold(sample);  // autopilot.sample_s: between control instants, the command held
+      } else if (pacer && pacer->started()) {
         const RudderSource::Answer a = rudder.latest_command(sample);
         delta_c = a.command;
         rudder_seq = a.seq;
       } else {
         delta_c = rudder.command(sample);  // lock-step, and the first instant in real time
+        rudder_seq = k;
         if (pacer) pacer->start(sample.t);
       }
       if (!std::isfinite(delta_c)) throw NodeError("autopilot", "non-finite rudder command");
       node = "integrator";
+      held_command = delta_c;
+      held_seq = rudder_seq;
       dynamics.set_rudder_command(delta_c);
-      integ->reset_history();
+      if (control) integ->reset_history();  // the right-hand side changes at control instants only
       const double t_next = std::min(s.t0 + static_cast<double>(k + 1) * s.output_dt, s.t_end);
       const bool reached = integ->advance_to(t_next, capsized);
       sample.rudder_cmd = delta_c;

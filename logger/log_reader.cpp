@@ -21,6 +21,7 @@
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/control_grid.hpp"
 #include "shipsim/station_keeping.hpp"
 #include "hull_properties_message.hpp"
 #include "wire_check.hpp"
@@ -241,6 +242,7 @@ Summary summarize(const std::string& path) {
   std::map<std::int64_t, std::pair<double, double>> heading;  // state seq -> (t, psi), zig-zag
   std::map<std::int64_t, double> commands;                    // state seq -> rudder command
   double lpp = 0;
+  std::set<std::string> rudder_channels;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -288,6 +290,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
     } else if (decode(e, rc)) {
       seqs.add(e.channel, rc.seq);
+      rudder_channels.insert(e.channel);
       commands.emplace(rc.seq, rc.rudder_cmd_rad);
       if (std::find(autopilots.begin(), autopilots.end(), rc.autopilot) == autopilots.end()) {
         autopilots.push_back(rc.autopilot);
@@ -305,6 +308,22 @@ Summary summarize(const std::string& path) {
       ++s.bad_messages;
     }
   });
+  // autopilot.sample_s: RUDDER_CMD answers every control_every-th state only, so its sequence
+  // runs in steps of control_every (gaps counted on that grid).
+  if (s.run_info) {
+    try {
+      const std::int64_t every =
+          control_every(Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)"));
+      if (every > 1) {
+        for (const auto& ch : rudder_channels) {
+          std::set<std::int64_t> on_grid;
+          for (std::int64_t q : seqs.seen[ch]) on_grid.insert(q % every == 0 ? q / every : q);
+          seqs.seen[ch] = on_grid;
+        }
+      }
+    } catch (const ConfigError&) {
+    }
+  }
   s.seq_gaps = seqs.gaps();
   {
     Track tr;
@@ -824,6 +843,10 @@ std::optional<run_info_t> read_run_info(const std::string& path) {
 std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
   std::map<std::string, std::set<std::int64_t>> seen;
   std::map<std::string, ChannelSeq> out;
+  // autopilot.sample_s: RUDDER_CMD answers every `every`-th state, so its seqs run in that step.
+  std::set<std::string> rudder_keys;
+  std::int64_t every = 1;
+  bool have_info = false;
   for_each_event(path, [&](const RawEvent& e) {
     std::string key = e.channel;
     std::optional<std::int64_t> n;
@@ -850,12 +873,21 @@ std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
       n = rp.request_id;
     } else if (decode(e, rc)) {
       n = rc.seq;
+      rudder_keys.insert(key);
     } else if (decode(e, wf)) {
       n = wf.seq;
     } else if (decode(e, hp)) {
       n = hp.seq;
     } else if (decode(e, ri)) {
       n = ri.seq;
+      if (!have_info) {
+        have_info = true;
+        try {
+          every = control_every(Config::from_ini_text(ri.config_ini, path + " (RUN_INFO)"));
+        } catch (const ConfigError&) {
+          every = 1;  // a log of another version
+        }
+      }
     }
     ChannelSeq& c = out[key];
     ++c.messages;
@@ -869,11 +901,12 @@ std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
     const auto& s = it->second;
     c.first = *s.begin();
     c.last = *s.rbegin();
+    const std::int64_t step = rudder_keys.count(key) ? every : 1;
     std::int64_t prev = c.first;
     for (std::int64_t v : s) {
-      if (v > prev + 1) {
-        c.ranges.emplace_back(prev + 1, v - 1);
-        c.missing += v - prev - 1;
+      if (v > prev + step) {
+        c.ranges.emplace_back(prev + step, v - step);
+        c.missing += (v - prev) / step - 1;
       }
       prev = v;
     }

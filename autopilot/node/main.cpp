@@ -1,4 +1,5 @@
-// shipsim-autopilot: answers every SHIPSIM_STATE with a SHIPSIM_RUDDER_CMD for the same seq, using
+// shipsim-autopilot: answers every SHIPSIM_STATE (with autopilot.sample_s: every one at its sample
+// instants, shipsim/control_grid.hpp) with a SHIPSIM_RUDDER_CMD for the same seq, using
 // the scenario's control law (--law overrides autopilot.law). A repeated STATE (same seq, re-sent by
 // the integrator after run.rpc_retry_s) gets the same answer without calling the law again, so a
 // law with memory (pid, zigzag) advances once per control instant. Exits on the run's final event.
@@ -12,6 +13,7 @@
 #include "lcm_node.hpp"
 #include "shipsim/autopilot.hpp"
 #include "shipsim/cli.hpp"
+#include "shipsim/control_grid.hpp"
 
 int main(int argc, char** argv) {
   using namespace shipsim;
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     bool done = false;
     rudder_cmd_t last{};
     bool answered = false;
+    const std::int64_t every = control_every(config);
     node.subscribe<ship_state_t>(channel::kState, [&](const ship_state_t& s) {
       // A state with a non-finite number is garbage whatever its seq: rejected before it can be
       // answered or reach the law's memory.
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
         node.reject(channel::kState, "non-finite");
         return;
       }
+      // autopilot.sample_s: only the states at its sample instants are answered (the integrator
+      // holds the command between and does not wait for them).
+      if (s.seq % every != 0) return;
       if (answered && s.seq == last.seq && s.utime == last.utime) {
         node.publish(channel::kRudderCmd, last);
         return;

@@ -248,6 +248,10 @@ class LcmRudderClient final : public RudderSource {
     return cmd_;
   }
 
+  // Between control instants (autopilot.sample_s): the autopilot does not answer this state; the
+  // force requests carry its seq all the same.
+  void hold(const StateSample& s) override { forces_.set_seq(s.seq); }
+
   // Real time: no wait and no re-sending (the next state supersedes a lost one). Held from state
   // k: the newest answer to a state before k received so far. An answer to k itself (it may
   // arrive while the queue is read) waits for t_k+1, so the delay is one interval whatever the

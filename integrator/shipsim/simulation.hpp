@@ -38,6 +38,10 @@ struct RunSettings {
   // default, and then the dynamics are untouched.
   StationKeeping station_keeping;
   std::array<bool, 6> blocked_dofs{};
+  // autopilot.sample_s (shipsim/control_grid.hpp): the rudder command is asked at every
+  // control_every-th output instant and held between (1: at each, as before).
+  double sample_s = 0.1;
+  std::int64_t control_every = 1;
   // Asked at every step and every control instant: true ends the run at once with an
   // "interrupted" event (SIGINT/SIGTERM in shipsim-run and shipsim-integrator), the log kept.
   std::function<bool()> interrupted;
@@ -106,6 +110,9 @@ class RudderSource {
     std::int64_t seq = -1;
   };
   virtual Answer latest_command(const StateSample& s) { return {command(s), s.seq}; }
+  // A published state between two control instants (autopilot.sample_s): no command is asked,
+  // the last one is held.
+  virtual void hold(const StateSample& s) { (void)s; }
   // Real-time mode: passes the wall time until `t` (the next instant's due time). The default
   // sleeps; a transport may handle its traffic meanwhile (and return early on a stop request).
   virtual void idle_until(std::chrono::steady_clock::time_point t);

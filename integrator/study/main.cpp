@@ -296,6 +296,8 @@ int main(int argc, char** argv) {
                              : fs::path(scenario).lexically_normal().string();
       sw.h = h;
       sw.adaptive = adaptive;
+      sw.output_dt = settings.output_dt;
+      sw.sample_s = settings.sample_s;
       sw.axes = axes;
       sw.methods = methods;
       if (jobs < 1) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

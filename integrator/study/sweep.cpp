@@ -179,7 +179,9 @@ void write_sweep_markdown(const Sweep& s, std::ostream& out, const std::string& 
     out << "}";
   }
   out << "; " << (s.adaptive ? std::string("adaptive") : "fixed step h = " + fmt_g(s.h, 4) + " s")
-      << " where h is not swept; " << s.runs.size() << " runs on " << s.jobs << " workers in "
+      << " where h is not swept, output interval " << fmt_g(s.output_dt, 4)
+      << " s and autopilot sample interval " << fmt_g(s.sample_s, 4)
+      << " s (autopilot.sample_s) where they are not; " << s.runs.size() << " runs on " << s.jobs << " workers in "
       << fmt(s.wall_total_s, 1) << " s. Eigenvalue test: eq. 43–44 (h|λ| beyond the method's "
       << "bound); β test: eq. 39. Wall time: the run's integration (runs share the cores).\n\n";
   for (const auto& method : s.methods) {

@@ -26,6 +26,8 @@ for tool in launch run; do
     "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set ship.blocked_dofs=roll,twist
   expect_error "$tool blocked surge under way" "ship.blocked_dofs = 'surge': surge is blocked" \
     "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set ship.blocked_dofs=surge
+  expect_error "$tool off-grid autopilot sample" "autopilot.sample_s = '0.15': must be a whole multiple of integrator.output_dt = 0.1" \
+    "${cmd[@]}" $flag "$ROOT/scenarios/default.ini" --set autopilot.sample_s=0.15
   check "$tool: no output directory was written" [ ! -e "$TMP/out-$tool" ]
 done
 expect_error "launch unknown option" "unknown option '--frobnicate'" "$LAUNCH" --frobnicate

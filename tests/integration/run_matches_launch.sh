@@ -67,4 +67,19 @@ check "station keeping: the roll column never moves" \
 "$BIN/shipsim-log" summary "$TMP/lcm-sk/run.lcmlog" | grep '^restraint' > "$TMP/sk-b.txt"
 check "station keeping: the summary reports the restraint ($(cat "$TMP/sk-a.txt"))" [ -s "$TMP/sk-a.txt" ]
 check "station keeping: the same restraint summary both ways" cmp -s "$TMP/sk-a.txt" "$TMP/sk-b.txt"
+
+# autopilot.sample_s (issue 25): the autopilot samples every 0.4 s, the states are logged every
+# 0.1 s; the beam sea's PD autopilot steering, 10 s, both ways, and no RUDDER_CMD counted missing.
+sets=(--set integrator.t_end=10 --set autopilot.sample_s=0.4 --set integrator.output_dt=0.1)
+"$BIN/shipsim-run" --config "$TMP/beam_sea.ini" "${sets[@]}" --out "$TMP/inproc-ap" > /dev/null
+check "sample_s: shipsim-run exit status 0" [ $? = 0 ]
+"$LAUNCH" --scenario "$TMP/beam_sea.ini" "${sets[@]}" --out "$TMP/lcm-ap" > /dev/null
+check "sample_s: shipsim-launch exit status 0" [ $? = 0 ]
+"$BIN/shipsim-log" csv "$TMP/inproc-ap/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/a.csv"
+"$BIN/shipsim-log" csv "$TMP/lcm-ap/run.lcmlog" --channel SHIPSIM_STATE | awk -F, '!seen[$1]++' > "$TMP/b.csv"
+check "sample_s: 101 states" [ "$(wc -l < "$TMP/a.csv")" = 102 ]
+check "sample_s: bit-identical" cmp -s "$TMP/a.csv" "$TMP/b.csv"
+"$BIN/shipsim-log" gaps "$TMP/lcm-ap/run.lcmlog" > "$TMP/gaps.txt"
+rc=$?
+check "sample_s: no gaps over the network (exit $rc: $(tr '\n' ' ' < "$TMP/gaps.txt"))" [ "$rc" = 0 ]
 finish

@@ -344,3 +344,73 @@ TEST(ZigZagShip, Imo10And20ManoeuvresInProcess) {
   for (double o : b.overshoots_deg) std::printf(" %.2f", o);
   std::printf(" deg\n");
 }
+
+// autopilot.sample_s (issue 25 item 4): the autopilot's sample interval apart from the output
+// interval. With it fixed, changing integrator.output_dt changes nothing at the common output
+// times (a fixed-step method: the steps t0 + n h are the same); without it (today's behaviour,
+// sample = output_dt) the same change moves the trajectory, which is what the key is for.
+TEST(AutopilotSampleInterval, OutputDtNoLongerMovesTheTrajectory) {
+  const std::string beam = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/beam_sea.ini";
+  const auto states = [&](const std::vector<std::string>& sets) {
+    std::vector<std::string> o = {"integrator.t_end=30", "integrator.method=rk4",
+                                  "integrator.h=0.05"};
+    o.insert(o.end(), sets.begin(), sets.end());
+    RunResult r;
+    auto s = shipsim::testing::run_in_process(Config::load(beam, o), &r);
+    EXPECT_EQ(r.exit_code, 0) << r.error;
+    return s;
+  };
+  // The state at t (a multiple of every output interval used here).
+  const auto at = [](const std::vector<StateSample>& s, double t) {
+    for (const auto& x : s) {
+      if (std::abs(x.t - t) < 1e-9) return x.y;
+    }
+    ADD_FAILURE() << "no state at t = " << t;
+    return StateVector(StateVector::Zero());
+  };
+  const auto a = states({"autopilot.sample_s=0.4", "integrator.output_dt=0.1"});
+  const auto b = states({"autopilot.sample_s=0.4", "integrator.output_dt=0.2"});
+  const auto c = states({"autopilot.sample_s=0.4", "integrator.output_dt=0.4"});
+  ASSERT_EQ(a.size(), 301u);
+  ASSERT_EQ(b.size(), 151u);
+  ASSERT_EQ(c.size(), 76u);
+  int moving = 0;
+  for (int k = 0; k <= 75; ++k) {
+    const double t = 0.4 * k;
+    const StateVector ya = at(a, t), yb = at(b, t), yc = at(c, t);
+    for (int i = 0; i < kStateSize; ++i) {
+      ASSERT_EQ(ya(i), yb(i)) << "t " << t << " row " << i;
+      ASSERT_EQ(ya(i), yc(i)) << "t " << t << " row " << i;
+    }
+    moving += ya(idx::delta) != 0;
+  }
+  EXPECT_GT(moving, 50);  // the autopilot is steering: the rudder is part of what is compared
+  // Absent = output_dt, bit for bit; and today's coupling: output_dt 0.1 vs 0.4 differs.
+  const auto d = states({"integrator.output_dt=0.4"});
+  for (int k = 0; k <= 75; ++k) {
+    const StateVector yc = at(c, 0.4 * k), yd = at(d, 0.4 * k);
+    for (int i = 0; i < kStateSize; ++i) ASSERT_EQ(yc(i), yd(i)) << "t " << 0.4 * k << " row " << i;
+  }
+  const auto e = states({"integrator.output_dt=0.1"});
+  EXPECT_NE(at(e, 30.0)(idx::psi), at(d, 30.0)(idx::psi));
+}
+
+TEST(AutopilotSampleInterval, MustBeAMultipleOfTheOutputInterval) {
+  const auto error_of = [](const std::vector<std::string>& sets) -> std::string {
+    try {
+      (void)RunSettings::from_config(Config::load("", sets));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (const std::string v : {"0.15", "0.05", "0.25"}) {
+    const std::string e = error_of({"autopilot.sample_s=" + v, "integrator.output_dt=0.1"});
+    EXPECT_NE(e.find("autopilot.sample_s = '" + v + "'"), std::string::npos) << e;
+    EXPECT_NE(e.find("whole multiple of integrator.output_dt = 0.1"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of({"autopilot.sample_s=-1"}).find("a number > 0"), std::string::npos);
+  EXPECT_EQ(error_of({"autopilot.sample_s=0.3", "integrator.output_dt=0.1"}), "");
+  EXPECT_EQ(RunSettings::from_config(Config::load("", {"autopilot.sample_s=0.3"})).control_every, 3);
+}

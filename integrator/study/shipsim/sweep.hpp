@@ -40,6 +40,9 @@ struct Sweep {
   std::string scenario, scenario_file;
   double h = 0;                      // the step of points that do not sweep integrator.h
   bool adaptive = false;
+  // The output interval and the autopilot's sample interval (autopilot.sample_s) of points that
+  // do not sweep them [s].
+  double output_dt = 0, sample_s = 0;
   std::vector<SweepAxis> axes;
   std::vector<std::string> methods;
   std::vector<SweepRun> runs;        // point-major, then method in the order of `methods`
