@@ -21,6 +21,9 @@
 #include "shipsim/autopilot.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/json_writer.hpp"
+#include "shipsim/control_grid.hpp"
+#include "shipsim/station_keeping.hpp"
+#include "hull_properties_message.hpp"
 #include "wire_check.hpp"
 
 namespace shipsim::logs {
@@ -239,6 +242,7 @@ Summary summarize(const std::string& path) {
   std::map<std::int64_t, std::pair<double, double>> heading;  // state seq -> (t, psi), zig-zag
   std::map<std::int64_t, double> commands;                    // state seq -> rudder command
   double lpp = 0;
+  std::set<std::string> rudder_channels;
   const std::set<std::int64_t> known = {
       wave_field_t::getHash(),  hull_properties_t::getHash(), force_request_t::getHash(),
       force_reply_t::getHash(), ship_state_t::getHash(),      rudder_cmd_t::getHash(),
@@ -286,6 +290,7 @@ Summary summarize(const std::string& path) {
       seqs.add(e.channel + "#" + std::to_string(rp.client_id), rp.request_id);
     } else if (decode(e, rc)) {
       seqs.add(e.channel, rc.seq);
+      rudder_channels.insert(e.channel);
       commands.emplace(rc.seq, rc.rudder_cmd_rad);
       if (std::find(autopilots.begin(), autopilots.end(), rc.autopilot) == autopilots.end()) {
         autopilots.push_back(rc.autopilot);
@@ -303,6 +308,22 @@ Summary summarize(const std::string& path) {
       ++s.bad_messages;
     }
   });
+  // autopilot.sample_s: RUDDER_CMD answers every control_every-th state only, so its sequence
+  // runs in steps of control_every (gaps counted on that grid).
+  if (s.run_info) {
+    try {
+      const std::int64_t every =
+          control_every(Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)"));
+      if (every > 1) {
+        for (const auto& ch : rudder_channels) {
+          std::set<std::int64_t> on_grid;
+          for (std::int64_t q : seqs.seen[ch]) on_grid.insert(q % every == 0 ? q / every : q);
+          seqs.seen[ch] = on_grid;
+        }
+      }
+    } catch (const ConfigError&) {
+    }
+  }
   s.seq_gaps = seqs.gaps();
   {
     Track tr;
@@ -319,6 +340,46 @@ Summary summarize(const std::string& path) {
       const Config c = Config::from_ini_text(s.run_info->config_ini, path + " (RUN_INFO)");
       s.t_end_s = c.number("integrator.t_end");
       if (c.str("autopilot.law") == "zigzag") s.zigzag = zigzag_summary(c, heading, commands, lpp);
+      const StationKeeping sk = StationKeeping::from_config(c);
+      HullProperties props;
+      if (sk.on && hull && !track.empty() && from_message(*hull, props)) {
+        const auto state_of = [](const ship_state_t& st) {
+          StateVector y = StateVector::Zero();
+          for (int i = 0; i < 6; ++i) {
+            y(idx::eta + i) = st.eta[i];
+            y(idx::nu + i) = st.nu[i];
+          }
+          return y;
+        };
+        const StateVector first = state_of(track.begin()->second);
+        const Restraint r =
+            Restraint::make(sk, props, first(idx::x), first(idx::y), first(idx::psi));
+        Summary::StationKeeping out;
+        out.k_x = r.k(0);
+        out.k_y = r.k(1);
+        out.k_psi = r.k(2);
+        Eigen::Vector3d off_sum = Eigen::Vector3d::Zero(), load_sum = Eigen::Vector3d::Zero();
+        Eigen::Vector3d off_max = Eigen::Vector3d::Zero();
+        for (const auto& [seq, st] : track) {
+          const StateVector y = state_of(st);
+          const Eigen::Vector3d off = r.offsets(y);
+          off_sum += off;
+          off_max = off_max.cwiseMax(off.cwiseAbs());
+          load_sum += r.earth_load(y);
+          ++out.samples;
+        }
+        const double n = static_cast<double>(out.samples);
+        out.mean_x_m = off_sum(0) / n;
+        out.mean_y_m = off_sum(1) / n;
+        out.mean_heading_deg = rad2deg(off_sum(2) / n);
+        out.max_abs_x_m = off_max(0);
+        out.max_abs_y_m = off_max(1);
+        out.max_abs_heading_deg = rad2deg(off_max(2));
+        out.mean_force_x_n = load_sum(0) / n;
+        out.mean_force_y_n = load_sum(1) / n;
+        out.mean_moment_n_nm = load_sum(2) / n;
+        s.station_keeping = out;
+      }
     } catch (const ConfigError&) {
       s.t_end_s = 0;  // a log of another version: keep what we can
     }
@@ -481,6 +542,27 @@ void write_json(const Summary& s, std::ostream& out) {
   } else {
     j.null();
   }
+  j.key("station_keeping");
+  if (s.station_keeping) {
+    const auto& k = *s.station_keeping;
+    j.begin_object();
+    j.key("samples").value(k.samples);
+    j.key("mean_x_offset_m").value(k.mean_x_m);
+    j.key("mean_y_offset_m").value(k.mean_y_m);
+    j.key("mean_heading_offset_deg").value(k.mean_heading_deg);
+    j.key("max_abs_x_offset_m").value(k.max_abs_x_m);
+    j.key("max_abs_y_offset_m").value(k.max_abs_y_m);
+    j.key("max_abs_heading_offset_deg").value(k.max_abs_heading_deg);
+    j.key("mean_force_x_n").value(k.mean_force_x_n);
+    j.key("mean_force_y_n").value(k.mean_force_y_n);
+    j.key("mean_yaw_moment_nm").value(k.mean_moment_n_nm);
+    j.key("stiffness_x_npm").value(k.k_x);
+    j.key("stiffness_y_npm").value(k.k_y);
+    j.key("stiffness_yaw_nmprad").value(k.k_psi);
+    j.end_object();
+  } else {
+    j.null();
+  }
   j.key("realtime");
   if (s.realtime) {
     j.begin_object();
@@ -587,6 +669,16 @@ void write_text(const Summary& s, std::ostream& out) {
         << opt(z.imo_first_limit_deg, "%.1f") << "), second " << opt(z.second_overshoot_deg, "%.2f")
         << " deg at t = " << opt(z.second_overshoot_t_s, "%.1f") << " s (IMO limit "
         << opt(z.imo_second_limit_deg, "%.1f") << ")\n";
+  }
+  if (s.station_keeping) {
+    const auto& k = *s.station_keeping;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "restraint   mean offset x %.3f y %.3f m, heading %.3f deg (max |.| %.3f, %.3f m, "
+                  "%.3f deg); mean force x %.1f y %.1f N, yaw moment %.1f N m (earth frame)\n",
+                  k.mean_x_m, k.mean_y_m, k.mean_heading_deg, k.max_abs_x_m, k.max_abs_y_m,
+                  k.max_abs_heading_deg, k.mean_force_x_n, k.mean_force_y_n, k.mean_moment_n_nm);
+    out << line;
   }
   out << "force calls " << s.force_round_trips << "\n";
   if (s.last_stats) {
@@ -760,6 +852,10 @@ std::optional<run_info_t> read_run_info(const std::string& path) {
 std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
   std::map<std::string, std::set<std::int64_t>> seen;
   std::map<std::string, ChannelSeq> out;
+  // autopilot.sample_s: RUDDER_CMD answers every `every`-th state, so its seqs run in that step.
+  std::set<std::string> rudder_keys;
+  std::int64_t every = 1;
+  bool have_info = false;
   for_each_event(path, [&](const RawEvent& e) {
     std::string key = e.channel;
     std::optional<std::int64_t> n;
@@ -786,12 +882,21 @@ std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
       n = rp.request_id;
     } else if (decode(e, rc)) {
       n = rc.seq;
+      rudder_keys.insert(key);
     } else if (decode(e, wf)) {
       n = wf.seq;
     } else if (decode(e, hp)) {
       n = hp.seq;
     } else if (decode(e, ri)) {
       n = ri.seq;
+      if (!have_info) {
+        have_info = true;
+        try {
+          every = control_every(Config::from_ini_text(ri.config_ini, path + " (RUN_INFO)"));
+        } catch (const ConfigError&) {
+          every = 1;  // a log of another version
+        }
+      }
     }
     ChannelSeq& c = out[key];
     ++c.messages;
@@ -805,11 +910,12 @@ std::map<std::string, ChannelSeq> sequence_report(const std::string& path) {
     const auto& s = it->second;
     c.first = *s.begin();
     c.last = *s.rbegin();
+    const std::int64_t step = rudder_keys.count(key) ? every : 1;
     std::int64_t prev = c.first;
     for (std::int64_t v : s) {
-      if (v > prev + 1) {
-        c.ranges.emplace_back(prev + 1, v - 1);
-        c.missing += v - prev - 1;
+      if (v > prev + step) {
+        c.ranges.emplace_back(prev + step, v - step);
+        c.missing += (v - prev) / step - 1;
       }
       prev = v;
     }

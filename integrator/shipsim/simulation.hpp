@@ -9,6 +9,7 @@
 // waiting; every interval that ends after the next instant's due time is reported with its lateness.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -19,6 +20,7 @@
 #include "shipsim/hull_properties.hpp"
 #include "shipsim/integrator.hpp"
 #include "shipsim/ship_dynamics.hpp"
+#include "shipsim/station_keeping.hpp"
 
 namespace shipsim {
 
@@ -32,6 +34,14 @@ struct RunSettings {
   double realtime_factor = 0;  // run.realtime_factor: 0 lock-step, else simulated s per wall s
   ode::SolverOptions solver;
   bool lagged_added_mass = false;  // forces.added_mass_form = lagged-rhs (ShipDynamics)
+  // [station_keeping] and ship.blocked_dofs (shipsim/station_keeping.hpp): off and none by
+  // default, and then the dynamics are untouched.
+  StationKeeping station_keeping;
+  std::array<bool, 6> blocked_dofs{};
+  // autopilot.sample_s (shipsim/control_grid.hpp): the rudder command is asked at every
+  // control_every-th output instant and held between (1: at each, as before).
+  double sample_s = 0.1;
+  std::int64_t control_every = 1;
   // Asked at every step and every control instant: true ends the run at once with an
   // "interrupted" event (SIGINT/SIGTERM in shipsim-run and shipsim-integrator), the log kept.
   std::function<bool()> interrupted;
@@ -100,6 +110,9 @@ class RudderSource {
     std::int64_t seq = -1;
   };
   virtual Answer latest_command(const StateSample& s) { return {command(s), s.seq}; }
+  // A published state between two control instants (autopilot.sample_s): no command is asked,
+  // the last one is held.
+  virtual void hold(const StateSample& s) { (void)s; }
   // Real-time mode: passes the wall time until `t` (the next instant's due time). The default
   // sleeps; a transport may handle its traffic meanwhile (and return early on a stop request).
   virtual void idle_until(std::chrono::steady_clock::time_point t);
