@@ -767,8 +767,10 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
     rudder_cmd_t rc;
     event_t ev;
     if (decode(e, st)) {
+      // New columns go at the end: scripts read the older ones by position as well as by name.
+      // deck_water_m3 is the state's V_deck (idx::deck_water); its rate is not in the message.
       begin_table("seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
-                  "r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m");
+                  "r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m,deck_water_m3");
       out << st.seq << ',';
       num(st.t_s);
       for (double v : st.eta) sep_num(v);
@@ -776,6 +778,7 @@ void write_csv(const std::string& path, const std::string& channel, std::ostream
       sep_num(st.rudder_rad);
       sep_num(st.rudder_cmd_rad);
       sep_num(st.wave_elevation_m);
+      sep_num(st.deck_water_m3);
       out << '\n';
     } else if (decode(e, ss)) {
       begin_table("seq,t_s,method,h_s,steps,rejected_steps,f_evals,force_calls,jacobian_evals,"

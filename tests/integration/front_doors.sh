@@ -202,7 +202,7 @@ wave_sets=(--set wave.ramp_s=0 --set integrator.t_end=20)
 "$LAUNCH" "$S/default.ini" "${wave_sets[@]}" --out "$TMP/wave-launch" > /dev/null 2>&1
 for t in run launch; do
   "$LOG" csv "$TMP/wave-$t/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/wave-$t.csv"
-  check "wave elevation ($t): the CSV has the column" grep -q ',wave_elevation_m$' <(head -n 1 "$TMP/wave-$t.csv")
+  check "wave elevation ($t): the CSV has the column" grep -qE ',wave_elevation_m(,|$)' <(head -n 1 "$TMP/wave-$t.csv")
   check "wave elevation ($t): a cos(k y - omega t) at G within 1e-9 m, peak near 1 m" awk -F, '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { w = 2 * 3.141592653589793 / 9; k = w * w / 9.80665

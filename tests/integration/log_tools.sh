@@ -69,6 +69,26 @@ done
 check "csv RUDDER_CMD: a row per state (101)" [ "$(tail -n +2 "$TMP/RUDDER_CMD.csv" | cut -d, -f1 | sort -un | wc -l)" = 101 ]
 check "csv SOLVER_STATS: units in the names" grep -q ',h_s,.*,wall_step_s,wall_total_s$' <(head -n 1 "$TMP/SOLVER_STATS.csv")
 check "csv EVENT: the end" grep -q ',0,1,"integrator","reached t_end' "$TMP/EVENT.csv"
+# csv STATE: the water on deck (the state's V_deck) is the last column, after the 17 that were
+# there before it (readers by position keep working); on a run that ships water over the bulwark
+# (the capsize scenario, in process) its largest value is the summary's max_deck_water_m3, which
+# the summary takes from the messages, not from the CSV.
+check "csv STATE: deck_water_m3 last, the older columns in place" grep -qx \
+  'seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m,deck_water_m3' \
+  <(head -n 1 "$TMP/STATE.csv")
+scenario_copy "$ROOT/scenarios/capsize.ini" "$TMP/capsize.ini"
+"$BIN/shipsim-run" --scenario "$TMP/capsize.ini" --out "$TMP/deck" > /dev/null
+"$LOG" csv "$TMP/deck/run.lcmlog" --channel SHIPSIM_STATE > "$TMP/deck.csv"
+"$LOG" summary "$TMP/deck/run.lcmlog" --json > "$TMP/deck.json"
+deck_check=$(python3 - "$TMP/deck.csv" "$TMP/deck.json" <<'PY'
+import csv, json, sys
+column = max(float(r["deck_water_m3"]) for r in csv.DictReader(open(sys.argv[1])))
+summary = json.load(open(sys.argv[2]))["max_deck_water_m3"]
+print("column max %r, summary %r" % (column, summary))
+sys.exit(0 if column == summary and column > 1 else 1)
+PY
+)
+check "csv STATE: the deck water's maximum is the summary's ($deck_check)" [ $? = 0 ]
 
 # plot
 "$LOG" plot "$TMP/lcm/run.lcmlog" --out "$TMP/plots" > "$TMP/plot.out" 2>&1

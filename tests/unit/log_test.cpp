@@ -1,7 +1,8 @@
 // The log library (logger/): the paper's Table 1 measure against hand-computed values, sequence
 // gaps and repeats on a log written here, states read once per seq, the CSV of the rudder commands
 // and the summary's record of who answered them; the summary of a real-time capsize and of a
-// lock-step error, figure by figure; a truncated log and the exact CSV of states.
+// lock-step error, figure by figure; a truncated log and the exact CSV of states, whose last column
+// is the water on deck.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -303,5 +304,46 @@ TEST(LogReader, TruncatedTailAndExactCsv) {
   EXPECT_EQ(rows, 4);
   EXPECT_THROW(write_csv(path, "SHIPSIM_NOPE", csv), std::invalid_argument);
   EXPECT_THROW(summarize(temp_log("missing.lcmlog")), std::runtime_error);
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// The CSV of states carries the water on deck (the state's V_deck, idx::deck_water) as its LAST
+// column, deck_water_m3, so the 17 columns before it keep their positions (readers by position:
+// tests/integration/viewer_page.sh, viewer_live.sh). The values are the ones written into the
+// messages here, read back exactly, and the column's maximum is the summary's
+// max_deck_water_m3 (summarize() reads the messages itself, not the CSV).
+TEST(LogReader, CsvOfStatesEndsWithTheDeckWater) {
+  const std::string path = temp_log("deck_water.lcmlog");
+  const double water[] = {0.0, 0.5, 2.25 + 1e-15, 1.0 / 3.0};
+  {
+    LogWriter w(path);
+    for (int i = 0; i < 4; ++i) {
+      ship_state_t s = state(i, 0.1 * i, 0.01 * i);
+      s.deck_water_m3 = water[i];
+      w.write("SHIPSIM_STATE", encode(s));
+    }
+  }
+  std::ostringstream csv;
+  write_csv(path, "SHIPSIM_STATE", csv);
+  std::istringstream in(csv.str());
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "seq,t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,"
+            "r_radps,rudder_rad,rudder_cmd_rad,wave_elevation_m,deck_water_m3");
+  double max_column = -1;
+  int rows = 0;
+  while (std::getline(in, row)) {
+    const auto comma = row.rfind(',');
+    ASSERT_NE(comma, std::string::npos) << row;
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 17) << row;
+    const double v = std::stod(row.substr(comma + 1));
+    EXPECT_EQ(v, water[rows]) << row;
+    max_column = std::max(max_column, v);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(max_column, summarize(path).max_deck_water_m3);
+  EXPECT_EQ(max_column, 2.25 + 1e-15);
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
