@@ -1,6 +1,8 @@
 # shipsim-log follow: a live table of a launched run and of a log replayed by lcm-logplayer; it
 # ends with the run's final event (exit 0; 1 when an error ended the run), and gives up (exit 3) on
 # a silent URL.
+# Timing: nothing is timed; the 10 s given the follower to exit after the run's last message
+# and run.node_timeout_s = 1 of the silent case are hang guards, the same in both builds.
 . "$(dirname "$0")/lib.sh"
 scenario_copy "$ROOT/scenarios/capsize.ini" "$TMP/capsize.ini"
 url="udpm://239.255.76.67:7701?ttl=0"

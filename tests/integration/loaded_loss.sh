@@ -5,6 +5,8 @@
 #   LOADED_TRIALS=N (default 1)  trials of three launches each
 #   SHIPSIM_RECORDER=lcm-logger  measure the old recorder instead (expected to fail)
 # Prints "loaded_loss: recorder R, T trials, L launches, M messages lost" for the bench to collect.
+# Timing: nothing is timed. The 120 s limit on each launch is a hang guard (the launch takes
+# 10-20 s on the loaded machine); what is asserted is loss (seq gaps) and completion, in both builds.
 . "$(dirname "$0")/lib.sh"
 trials=${LOADED_TRIALS:-1}
 recorder=${SHIPSIM_RECORDER:-shipsim-record}

@@ -1,6 +1,8 @@
 # shipsim-view --live: the page served on localhost receives the states of a short launch over its
 # WebSocket while the run goes on, and shows the logged roll at a time the slider is moved to.
 # Headless chromium is driven over the DevTools protocol (tests/tools/cdp_eval.py).
+# Timing: nothing is timed; the browser's waits (--timeout 120 and 30 s) and the server's 10 s
+# to exit are hang guards, the same in both builds. The pacing of the run is realtime.sh's.
 . "$(dirname "$0")/lib.sh"
 . "$(dirname "$0")/lib_chromium.sh"
 scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"

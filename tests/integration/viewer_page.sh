@@ -2,6 +2,8 @@
 # inside a network namespace with no way out, so the page can only work if it is self-contained:
 # it loads without a console error, draws a non-blank 3-D view, and the slider moved to a time puts
 # the ship at the roll the log holds for that time.
+# Timing: nothing is timed; the browser's waits (tests/tools/cdp_eval.py --timeout) are hang
+# guards, asserted the same in both builds.
 . "$(dirname "$0")/lib.sh"
 . "$(dirname "$0")/lib_chromium.sh"
 scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
