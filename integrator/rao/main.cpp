@@ -1,10 +1,14 @@
 // shipsim-rao: response amplitude operators from regular-wave simulations of a scenario's ship, in
 // process and in parallel over the cores. For each period and height the ship (rudder amidships, no
-// autopilot: a free or soft-moored tank model) is started at rest, the wave ramped in over three
-// encounter periods, and the motion fitted by least squares to a + b t + A cos(omega_e t + phi) over
-// windows of ten encounter periods until two windows in a row agree to 1 % (the transient is gone):
+// autopilot) is started at rest, held by a soft horizontal restraint as a tank model on its soft
+// mooring or carriage is (the [station_keeping] of shipsim/station_keeping.hpp, see
+// restraint_for(); --free drops it), the wave ramped in over three encounter periods, and the
+// motion fitted by least squares to a + b t + A cos(omega_e t + phi) over windows of ten encounter
+// periods until two windows in a row agree to 1 % (the transient is gone). A point whose heading
+// moved more than 2 deg from the requested one over its fit window is not converged: its RAO is of
+// another heading (issue 23 item 4: free, the Wigley model at 0.8 s turned from beam to 65 deg).
 //   shipsim-rao --config FILE --periods A:B:N [--heights H1,H2] [--heading DEG] [--speed U]
-//     --out DIR [--json]
+//     [--free] --out DIR [--json]
 // Writes DIR/rao.csv, DIR/rao.json and DIR/rao_<motion>.png (gnuplot).
 #include <algorithm>
 #include <atomic>
@@ -44,7 +48,30 @@ struct Result {
   bool converged = false;
   int windows = 0;
   std::array<double, 6> amplitude{}, phase_deg{}, rao{};
+  // Over the fit window: the mean wave direction relative to the heading (requested: the one asked
+  // for), the largest change of the heading from the initial one, and the mean horizontal distance
+  // of G from where the restraint's anchor (a carriage at the requested speed) is.
+  double requested_heading_deg = 0, mean_heading_deg = 0, max_heading_change_deg = 0;
+  double mean_offset_m = 0;
+  std::string reason;  // why not converged
   std::string error;
+};
+
+// The restraint the tool applies by default. Its natural periods are kRestraintFactor times the
+// longest wave period asked for, so at every wave frequency w of the sweep the restraint's
+// stiffness is (w_r / w)^2 <= 1/kRestraintFactor^2 = 1 % of the mode's inertia (m + A) w^2: the
+// first-order sway and yaw it holds are changed by about 1 %, while the slow drift force and
+// turning moment, which act at zero frequency, are met by the full stiffness. The damping ratio
+// 0.7 (near critical) kills the restraint's own slow oscillation, which the start excites and
+// which no 10-period fit window could tell from a drift, within about one of its periods without
+// overshoot; at the wave frequency its force is 2 zeta w_r / w <= 14 % of the inertia force and
+// in quadrature with it, so it changes the amplitude by sqrt(1 + 0.14^2) - 1 = 1 %. At speed only
+// the heading is held (run_one).
+constexpr double kRestraintFactor = 10, kRestraintZeta = 0.7, kHeadingTolDeg = 2;
+
+struct RestraintSpec {
+  bool on = true;
+  double period_s = 0;  // the natural period of x, y and heading
 };
 
 std::vector<double> parse_list(const std::string& opt, const std::string& text) {
@@ -101,7 +128,8 @@ std::complex<double> fit(const std::vector<double>& t, const std::vector<double>
   return {c(2), -c(3)};
 }
 
-Result run_one(const std::string& file, std::vector<std::string> sets, const Job& job) {
+Result run_one(const std::string& file, std::vector<std::string> sets, const Job& job,
+               const RestraintSpec& hold) {
   Result r;
   r.job = job;
   std::ostringstream h, p;
@@ -143,7 +171,23 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
   const int sub = std::max(1, static_cast<int>(std::ceil(dt / std::min(c.number("integrator.h"), Te / 40))));
   integ->set_fixed_step(dt / sub);
   dynamics.set_rudder_command(0.0);
-  integ->initialize(dynamics, 0.0, initial_state(c, model.properties()));
+  const ode::Vec y0 = initial_state(c, model.properties());
+  const double psi0 = y0(idx::psi);
+  if (hold.on) {
+    StationKeeping sk;
+    sk.on = true;
+    sk.period = Eigen::Vector3d::Constant(hold.period_s);
+    sk.zeta = Eigen::Vector3d::Constant(kRestraintZeta);
+    Restraint rs = Restraint::make(sk, model.properties(), y0(idx::x), y0(idx::y), psi0);
+    // At speed the anchor does not move with a carriage: x is the propeller's, and a sway spring
+    // (with the soft heading spring) makes the ship at speed unstable (the default ship at 3 m/s,
+    // 12 s beam sea: it turned 27 deg and fell 1.7 km behind the carriage), so only the heading is
+    // held.
+    if (U > 0) rs.k(0) = rs.c(0) = rs.k(1) = rs.c(1) = 0;
+    dynamics.set_restraint(rs);
+  }
+  integ->initialize(dynamics, 0.0, y0);
+  r.requested_heading_deg = rad2deg(wrap_angle(comp.direction - psi0));
   const int per_window = 400;  // ten encounter periods of 40 samples
   double t = 0;
   std::size_t k = 0;
@@ -158,6 +202,8 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
     std::vector<double> ts, eta;
     std::array<std::vector<double>, 6> xs;
     const double start = t;
+    double sum_dpsi = 0, sum_off = 0;
+    std::vector<double> dpsis;
     for (int i = 0; i < per_window; ++i) {
       t = static_cast<double>(++k) * dt;
       integ->advance_to(t);
@@ -168,6 +214,11 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
       }
       ts.push_back(t);
       eta.push_back(kin.elevation(y(idx::x), y(idx::y), t));
+      const double dpsi = wrap_angle(y(idx::psi) - psi0);
+      sum_dpsi += dpsi;
+      dpsis.push_back(dpsi);
+      sum_off += std::hypot(y(idx::x) - y0(idx::x) - U * t * std::cos(psi0),
+                            y(idx::y) - y0(idx::y) - U * t * std::sin(psi0));
       // Heave reported positive up (as a tank's wave and motion probes), the rest in the
       // simulator's axes (x forward, y starboard; roll starboard down, pitch bow up, yaw to
       // starboard): a ship riding a long wave has heave in phase with it.
@@ -188,16 +239,44 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
     r.window_start = start;
     r.window_end = t;
     r.windows = w + 1;
+    r.mean_heading_deg =
+        rad2deg(wrap_angle(comp.direction - psi0 - sum_dpsi / static_cast<double>(per_window)));
+    // The heading's change over the window: the largest of its means over each encounter period
+    // (40 samples), so the yaw oscillation itself, which the RAO measures, does not count.
+    double max_dpsi = 0;
+    for (std::size_t b = 0; b + 40 <= dpsis.size(); b += 40) {
+      double m = 0;
+      for (std::size_t i = b; i < b + 40; ++i) m += dpsis[i];
+      max_dpsi = std::max(max_dpsi, std::abs(m / 40));
+    }
+    r.max_heading_change_deg = rad2deg(max_dpsi);
+    r.mean_offset_m = sum_off / static_cast<double>(per_window);
     if (same) {
       r.converged = true;
       break;
     }
   }
+  if (r.max_heading_change_deg > kHeadingTolDeg) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "the heading moved %.3g deg (more than %.0f) from the requested %.4g deg over the "
+                  "fit window (mean %.4g deg)",
+                  r.max_heading_change_deg, kHeadingTolDeg, r.requested_heading_deg,
+                  r.mean_heading_deg);
+    r.reason = why;
+  }
+  if (!r.converged) {
+    r.reason += std::string(r.reason.empty() ? "" : "; ") +
+                "the amplitudes of two fit windows in a row did not agree to 1 % in 40 windows";
+  }
+  r.converged = r.reason.empty();
   return r;
 }
 
+// One PNG per motion: RAO against period, a line per height; points not converged (or whose
+// heading moved) are ringed in a second style. The title names the case and the restraint.
 void plot(const std::filesystem::path& out, const std::vector<Result>& results,
-          const std::vector<double>& heights) {
+          const std::vector<double>& heights, const std::string& case_text) {
   for (int m = 0; m < 6; ++m) {
     const auto dat = out / (std::string("rao_") + kMotion[m] + ".dat");
     {
@@ -206,7 +285,8 @@ void plot(const std::filesystem::path& out, const std::vector<Result>& results,
         f << "# H = " << hgt << " m\n";
         for (const auto& r : results) {
           if (r.job.height == hgt && r.error.empty()) {
-            f << r.job.period << " " << r.rao[static_cast<std::size_t>(m)] << "\n";
+            f << r.job.period << " " << r.rao[static_cast<std::size_t>(m)] << " "
+              << (r.converged ? 1 : 0) << "\n";
           }
         }
         f << "\n\n";
@@ -218,10 +298,13 @@ void plot(const std::filesystem::path& out, const std::vector<Result>& results,
       f << "set terminal pngcairo size 800,500\nset output '" << (out / (std::string("rao_") + kMotion[m] + ".png")).string()
         << "'\nset xlabel 'wave period [s]'\nset ylabel '" << kMotion[m]
         << (m < 3 ? " amplitude / wave amplitude [-]" : " amplitude / wave slope k a [-]")
-        << "'\nset grid\nset key top right\nplot ";
+        << "'\nset title \"" << kMotion[m] << " RAO: " << case_text
+        << "\" noenhanced\nset grid\nset key top right\nplot ";
       for (std::size_t i = 0; i < heights.size(); ++i) {
-        f << (i ? ", " : "") << "'" << dat.string() << "' index " << i
-          << " with linespoints title 'H = " << heights[i] << " m'";
+        f << (i ? ", " : "") << "'" << dat.string() << "' index " << i << " using 1:2"
+          << " with linespoints pt 7 title 'H = " << heights[i] << " m', '" << dat.string()
+          << "' index " << i << " using 1:($3 == 0 ? $2 : 1/0) with points pt 6 ps 3 lc rgb 'red' "
+          << "title " << (i ? "''" : "'not converged'");
       }
       f << "\n";
     }
@@ -248,12 +331,19 @@ int main(int argc, char** argv) {
       ("speed", po::value<double>(), "ship speed [m/s] (default: the scenario's initial.speed_mps)")
       ("out", po::value<std::string>(&out_dir), "output directory (created)")
       ("threads", po::value<int>(), "worker threads (default: the cores)")
+      ("free", "no restraint: the ship drifts and turns freely (by default a soft horizontal "
+       "restraint on earth x, y and heading, natural periods 10x the longest wave period asked "
+       "for, damping 0.7 of critical; at speed the heading only)")
       ("json", "print the results as JSON on stdout too");
   const std::string purpose =
       "Motions in regular waves of the scenario's ship (in process, parallel over the cores): the\n"
       "steady amplitude of surge, sway, heave (per wave amplitude) and roll, pitch, yaw (per wave\n"
       "slope k a), and their phase against the wave elevation at G, per period and height.\n"
       "The rudder is held amidships (no autopilot). Water density 1025 kg/m^3, g = 9.80665 m/s^2.\n"
+      "The ship is held as in a tank by a soft horizontal restraint ([station_keeping]) on earth\n"
+      "x, y and heading: natural periods 10 times the longest wave period asked for, damping 0.7\n"
+      "of critical (at speed the heading only); --free drops it. A point whose heading moved\n"
+      "more than 2 deg over its fit window is reported not converged.\n"
       "Example: shipsim-rao --config scenarios/modified_wigley_stl.ini --periods 0.8:1.6:9 "
       "--heights 0.01,0.04 --out out/rao";
   auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
@@ -282,8 +372,23 @@ int main(int argc, char** argv) {
     for (double h : heights) {
       for (double p : periods) jobs.push_back({p, h});
     }
+    RestraintSpec hold;
+    hold.on = vm.count("free") == 0;
+    hold.period_s = kRestraintFactor * *std::max_element(periods.begin(), periods.end());
+    const double speed = Config::load(cl.config_file, sets).number("initial.speed_mps");
+    char restraint_text[200];
+    if (hold.on) {
+      std::snprintf(restraint_text, sizeof restraint_text,
+                    "soft restraint on %s: natural periods %.4g s, damping %.2g of critical",
+                    speed > 0 ? "the heading (at speed)" : "earth x, y and the heading",
+                    hold.period_s, kRestraintZeta);
+    } else {
+      std::snprintf(restraint_text, sizeof restraint_text, "none (--free)");
+    }
     std::vector<Result> results(jobs.size());
     std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> done{0};
+    std::mutex progress;
     int nthreads = vm.count("threads") ? vm["threads"].as<int>()
                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     nthreads = std::clamp(nthreads, 1, static_cast<int>(jobs.size()));
@@ -292,11 +397,21 @@ int main(int argc, char** argv) {
       pool.emplace_back([&] {
         for (std::size_t j = next++; j < jobs.size(); j = next++) {
           try {
-            results[j] = run_one(cl.config_file, sets, jobs[j]);
+            results[j] = run_one(cl.config_file, sets, jobs[j], hold);
           } catch (const std::exception& e) {
             results[j].job = jobs[j];
             results[j].error = e.what();
           }
+          const Result& r = results[j];
+          std::lock_guard<std::mutex> lock(progress);
+          std::fprintf(stderr,
+                       "rao: point %zu/%zu period %.4g s: H %.4g m, window %.4g-%.4g s, heading "
+                       "%.4g deg (moved %.3g), offset %.3g m, %s%s%s\n",
+                       ++done, jobs.size(), r.job.period, r.job.height, r.window_start,
+                       r.window_end, r.mean_heading_deg, r.max_heading_change_deg, r.mean_offset_m,
+                       r.converged ? "converged" : "not converged",
+                       r.reason.empty() ? "" : (": " + r.reason).c_str(),
+                       r.error.empty() ? "" : (": " + r.error).c_str());
         }
       });
     }
@@ -307,14 +422,16 @@ int main(int argc, char** argv) {
     {
       std::ofstream csv(out / "rao.csv");
       csv << "period_s,height_m,omega_e_radps,motion,amplitude,rao,phase_deg,ramp_s,"
-             "window_start_s,window_end_s,converged,error\n";
+             "window_start_s,window_end_s,mean_heading_deg,max_heading_change_deg,mean_offset_m,"
+             "converged,reason,error\n";
       for (const auto& r : results) {
         for (int m = 0; m < 6; ++m) {
           const auto u = static_cast<std::size_t>(m);
           csv << r.job.period << "," << r.job.height << "," << r.omega_e << "," << kMotion[m] << ","
               << r.amplitude[u] << "," << r.rao[u] << "," << r.phase_deg[u] << "," << r.ramp_s << ","
-              << r.window_start << "," << r.window_end << "," << (r.converged ? 1 : 0) << ","
-              << r.error << "\n";
+              << r.window_start << "," << r.window_end << "," << r.mean_heading_deg << ","
+              << r.max_heading_change_deg << "," << r.mean_offset_m << "," << (r.converged ? 1 : 0)
+              << ",\"" << r.reason << "\"," << r.error << "\n";
         }
       }
     }
@@ -323,6 +440,7 @@ int main(int argc, char** argv) {
       JsonWriter j(js);
       j.begin_object();
       j.key("scenario").value(cl.config_file);
+      j.key("restraint").value(restraint_text);
       j.key("note").value("translations per wave amplitude, rotations per wave slope k a; phase of "
                           "the motion against the wave elevation at G [deg]; heave positive up, "
                           "surge, sway, roll, pitch, yaw in the simulator's axes; rudder amidships");
@@ -335,7 +453,12 @@ int main(int argc, char** argv) {
         j.key("ramp_s").value(r.ramp_s);
         j.key("window_start_s").value(r.window_start);
         j.key("window_end_s").value(r.window_end);
+        j.key("requested_heading_deg").value(r.requested_heading_deg);
+        j.key("mean_heading_deg").value(r.mean_heading_deg);
+        j.key("max_heading_change_deg").value(r.max_heading_change_deg);
+        j.key("mean_offset_m").value(r.mean_offset_m);
         j.key("converged").value(r.converged);
+        if (!r.reason.empty()) j.key("reason").value(r.reason);
         if (!r.error.empty()) j.key("error").value(r.error);
         for (int m = 0; m < 6; ++m) {
           const auto u = static_cast<std::size_t>(m);
@@ -351,17 +474,29 @@ int main(int argc, char** argv) {
       j.end_object();
     }
     std::ofstream(out / "rao.json") << js.str() << "\n";
-    plot(out, results, heights);
+    {
+      int nconv = 0;
+      for (const auto& r : results) nconv += r.converged;
+      const double rel = results.empty() ? 0 : results.front().requested_heading_deg;
+      char case_text[400];
+      std::snprintf(case_text, sizeof case_text,
+                    "heading %.4g deg, speed %.4g m/s, H %s m, converged %d of %zu\\nrestraint: %s", rel,
+                    speed, heights_text.c_str(), nconv, results.size(), restraint_text);
+      plot(out, results, heights, case_text);
+    }
     if (vm.count("json")) {
       std::cout << js.str() << "\n";
     } else {
-      std::printf("%8s %8s %7s %7s %9s %9s %9s %9s %9s %9s %s\n", "T_s", "H_m", "ramp_s", "window",
-                  "surge", "sway", "heave", "roll", "pitch", "yaw", "(RAO)");
+      std::printf("restraint: %s\n", restraint_text);
+      std::printf("%8s %8s %7s %9s %7s %7s %9s %9s %9s %9s %9s %9s %s\n", "T_s", "H_m", "ramp_s",
+                  "window", "head_deg", "off_m", "surge", "sway", "heave", "roll", "pitch", "yaw",
+                  "(RAO)");
       for (const auto& r : results) {
-        std::printf("%8.4g %8.4g %7.3g %3.0f-%-4.0f", r.job.period, r.job.height, r.ramp_s,
-                    r.window_start, r.window_end);
+        std::printf("%8.4g %8.4g %7.3g %4.0f-%-4.0f %7.4g %7.3g", r.job.period, r.job.height,
+                    r.ramp_s, r.window_start, r.window_end, r.mean_heading_deg, r.mean_offset_m);
         for (double v : r.rao) std::printf(" %9.4g", v);
-        std::printf("%s%s\n", r.converged ? "" : "  (not converged)", r.error.empty() ? "" : ("  " + r.error).c_str());
+        std::printf("%s%s\n", r.converged ? "" : ("  (not converged: " + r.reason + ")").c_str(),
+                    r.error.empty() ? "" : ("  " + r.error).c_str());
       }
       std::printf("written: %s/rao.csv, rao.json, rao_<motion>.png\n", out.string().c_str());
     }
