@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -243,4 +244,74 @@ TEST(Rao, LongBeamWavesAreFollowed) {
   EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos) << r.out;
   EXPECT_TRUE(std::ifstream(out + "/rao.csv").good());
   EXPECT_TRUE(std::ifstream(out + "/rao_heave.png").good());
+}
+
+namespace {
+
+ToolRun run_rao(const std::string& args) {
+  return shipsim::testing::run_tool(std::string(SHIPSIM_RAO_TOOL) + " " + args + " --json");
+}
+
+double rao_of(const std::string& json, const std::string& motion) {
+  const size_t at = json.find("\"" + motion + "\":{");
+  EXPECT_NE(at, std::string::npos) << json;
+  return at == std::string::npos ? 0 : number(json.substr(at), "rao");
+}
+
+}  // namespace
+
+TEST(Rao, RestrainedWigleyHoldsTheBeamHeading) {
+  // Issue 23 item 4: free, the Wigley model in a 0.8 s beam sea turned from 90 deg to 155 deg
+  // (relative wave heading) before the fit window and the tool reported heave 0.144 as converged.
+  // Held by the default soft restraint (natural periods 10 x 0.8 s) it stays at beam seas, and the
+  // heave is that of the early, beam-sea motion the issue measured free (1.1: the 1.0 m wave is
+  // near the model's heave resonance, whose RAO peaks at 2.0 at 1.0 s), not the turned 0.144.
+  const ToolRun r = run_rao("--config " + kScenario + " --periods 0.8:0.8:1 --heights 0.01 --heading 90 "
+                            "--out " + ::testing::TempDir() + "/rao_wigley_held");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(number(r.out, "mean_heading_deg"), 90.0, 2.0) << r.out;
+  EXPECT_LT(number(r.out, "max_heading_change_deg"), 2.0) << r.out;
+  EXPECT_LT(number(r.out, "mean_offset_m"), 0.05) << r.out;  // 2.5 % of L
+  EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"restraint\":\"soft restraint on earth x, y and the heading: natural "
+                       "periods 8 s"), std::string::npos) << r.out;
+  EXPECT_NEAR(rao_of(r.out, "heave"), 1.12, 0.1);
+  EXPECT_GT(rao_of(r.out, "roll"), 0.3);  // 0.66; free and turned: 0.010
+  // One progress line per point on stderr.
+  EXPECT_NE(r.err.find("rao: point 1/1 period 0.8 s: "), std::string::npos) << r.err;
+}
+
+TEST(Rao, FreeWigleyTurnsAndIsNotConverged) {
+  const ToolRun r = run_rao("--config " + kScenario + " --periods 0.8:0.8:1 --heights 0.01 --heading 90 "
+                            "--free --out " + ::testing::TempDir() + "/rao_wigley_free");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(std::abs(number(r.out, "mean_heading_deg") - 90.0), 2.0) << r.out;  // measured 155.5
+  EXPECT_NE(r.out.find("\"converged\":false"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"reason\":\"the heading moved"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"restraint\":\"none (--free)\""), std::string::npos) << r.out;
+  // The PNG title names the case and the converged count.
+  std::ifstream gp(::testing::TempDir() + "/rao_wigley_free/rao_heave.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("heading 90 deg, speed 0 m/s, H 0.01 m, converged 0 of 1"), std::string::npos)
+      << script;
+  EXPECT_NE(script.find("not converged"), std::string::npos) << script;
+}
+
+TEST(Rao, RestrainedDefaultShipHoldsTheBeamHeadingAtSpeedAndAtRest) {
+  const std::string ship = std::string(SHIPSIM_SOURCE_DIR) + "/scenarios/default.ini";
+  // At its 3 m/s only the heading is held (a sway spring at speed turned it 27 deg).
+  const ToolRun a = run_rao("--config " + ship + " --periods 12:12:1 --heading 90 --out " +
+                            ::testing::TempDir() + "/rao_default_speed");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NEAR(number(a.out, "mean_heading_deg"), 90.0, 2.0) << a.out;
+  EXPECT_NE(a.out.find("\"converged\":true"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("soft restraint on the heading (at speed)"), std::string::npos) << a.out;
+  // At rest in a long (16 s, 400 m) beam wave the 20 m ship rides it: heave per wave amplitude
+  // tends to 1 (measured 1.04).
+  const ToolRun b = run_rao("--config " + ship + " --periods 16:16:1 --heading 90 --speed 0 --out " +
+                            ::testing::TempDir() + "/rao_default_rest");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NEAR(number(b.out, "mean_heading_deg"), 90.0, 2.0) << b.out;
+  EXPECT_NE(b.out.find("\"converged\":true"), std::string::npos) << b.out;
+  EXPECT_NEAR(rao_of(b.out, "heave"), 1.0, 0.08);
 }
