@@ -8,7 +8,7 @@
 // moved more than 2 deg from the requested one over its fit window is not converged: its RAO is of
 // another heading (issue 23 item 4: free, the Wigley model at 0.8 s turned from beam to 65 deg).
 //   shipsim-rao --config FILE --periods A:B:N [--heights H1,H2] [--heading DEG] [--speed U]
-//     [--free] --out DIR [--json]
+//     [--free] [--linear] --out DIR [--json]
 // Writes DIR/rao.csv, DIR/rao.json and DIR/rao_<motion>.png (gnuplot).
 #include <algorithm>
 #include <atomic>
@@ -55,6 +55,9 @@ struct Result {
   double mean_offset_m = 0;
   std::string reason;  // why not converged
   std::string error;
+  // --linear: the frequency-domain RAO and phase of the linear model's coefficients.
+  bool has_linear = false;
+  std::array<double, 6> lin_rao{}, lin_phase_deg{};
 };
 
 // The restraint the tool applies by default. Its natural periods are kRestraintFactor times the
@@ -72,7 +75,71 @@ constexpr double kRestraintFactor = 10, kRestraintZeta = 0.7, kHeadingTolDeg = 2
 struct RestraintSpec {
   bool on = true;
   double period_s = 0;  // the natural period of x, y and heading
+  bool linear = false;  // --linear
 };
+
+// --linear: the steady response of the linear model (forces.model = linear, shipsim/
+// linear_model.hpp) with the same coefficients: [-w^2 (M_RB + A) + i w B + C] X = F at the
+// encounter frequency w, F the complex amplitude of its wave excitation (Froude-Krylov on the
+// mean wetted hull plus diffraction) on the ship held at equilibrium and moving at the speed, and
+// the restraint's springs and dampers added to C and B when it is on. Motions x = Re(X e^{i w t}),
+// the convention of fit(). The manoeuvring, rudder and propulsion forces and the quadratic roll
+// damping, which are not in the linear model's matrices, are left out.
+void linear_rao(const std::string& file, std::vector<std::string> sets, const Restraint* rs,
+                double U, Result& r) {
+  sets.push_back("forces.model=linear");
+  sets.push_back("wave.ramp_s=0");
+  const Config c = Config::load(file, sets);
+  hull::HullModel model(c);
+  const wave::WaveField field = wave::from_config(c);
+  model.set_wave_field(field);
+  const wave::Kinematics kin(field);
+  const HullProperties& props = model.properties();
+  const StateVector y0 = initial_state(c, props);
+  const double psi0 = y0(idx::psi), w = r.omega_e;
+  const int n = 64;
+  Eigen::Matrix<std::complex<double>, 6, 1> F = Eigen::Matrix<std::complex<double>, 6, 1>::Zero();
+  std::complex<double> Zeta = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * kPi / w * i / n;
+    StateVector y = y0;
+    y(idx::x) += U * t * std::cos(psi0);
+    y(idx::y) += U * t * std::sin(psi0);
+    hull::Breakdown bd;
+    model.force(t, y, &bd);
+    const Vector6 f = bd[hull::kFroudeKrylov] + bd[hull::kDiffraction];
+    const std::complex<double> e = std::polar(2.0 / n, -w * t);
+    for (int m = 0; m < 6; ++m) F(m) += f(m) * e;
+    Zeta += kin.elevation(y(idx::x), y(idx::y), t) * e;
+  }
+  Matrix6 B = model.linear_damping(), C = model.linear_restoring();
+  if (rs) {
+    // The earth-frame springs on x, y seen in body axes at the initial heading: R^T diag R.
+    const double cp = std::cos(psi0), sp = std::sin(psi0);
+    Eigen::Matrix2d R;
+    R << cp, -sp, sp, cp;
+    C.topLeftCorner<2, 2>() += R.transpose() * Eigen::Vector2d(rs->k(0), rs->k(1)).asDiagonal() * R;
+    B.topLeftCorner<2, 2>() += R.transpose() * Eigen::Vector2d(rs->c(0), rs->c(1)).asDiagonal() * R;
+    C(5, 5) += rs->k(2);
+    B(5, 5) += rs->c(2);
+  }
+  const Matrix6 M = props.rigid_body_mass() + props.added_mass;
+  const Eigen::Matrix<std::complex<double>, 6, 6> H =
+      (-w * w * M + C).cast<std::complex<double>>() +
+      std::complex<double>(0, w) * B.cast<std::complex<double>>();
+  Eigen::Matrix<std::complex<double>, 6, 1> X = H.fullPivLu().solve(F);
+  // Body surge and sway to earth x, y (the time-domain columns); heave positive up.
+  const std::complex<double> xb = X(0), yb = X(1);
+  X(0) = std::cos(psi0) * xb - std::sin(psi0) * yb;
+  X(1) = std::sin(psi0) * xb + std::cos(psi0) * yb;
+  X(2) = -X(2);
+  for (std::size_t m = 0; m < 6; ++m) {
+    const auto i = static_cast<Eigen::Index>(m);
+    r.lin_rao[m] = std::abs(X(i)) / (m < 3 ? r.wave_amplitude : r.wave_amplitude * r.wave_number);
+    r.lin_phase_deg[m] = rad2deg(std::arg(X(i) / Zeta));
+  }
+  r.has_linear = true;
+}
 
 std::vector<double> parse_list(const std::string& opt, const std::string& text) {
   std::vector<double> out;
@@ -185,6 +252,9 @@ Result run_one(const std::string& file, std::vector<std::string> sets, const Job
     // held.
     if (U > 0) rs.k(0) = rs.c(0) = rs.k(1) = rs.c(1) = 0;
     dynamics.set_restraint(rs);
+    if (hold.linear) linear_rao(file, sets, &rs, U, r);
+  } else if (hold.linear) {
+    linear_rao(file, sets, nullptr, U, r);
   }
   integ->initialize(dynamics, 0.0, y0);
   r.requested_heading_deg = rad2deg(wrap_angle(comp.direction - psi0));
@@ -334,6 +404,8 @@ int main(int argc, char** argv) {
       ("free", "no restraint: the ship drifts and turns freely (by default a soft horizontal "
        "restraint on earth x, y and heading, natural periods 10x the longest wave period asked "
        "for, damping 0.7 of critical; at speed the heading only)")
+      ("linear", "also the frequency-domain RAO of the linear model's coefficients (forces.model = "
+       "linear: [-w^2 (M+A) + i w B + C] X = F, with the restraint), beside the time-domain one")
       ("json", "print the results as JSON on stdout too");
   const std::string purpose =
       "Motions in regular waves of the scenario's ship (in process, parallel over the cores): the\n"
@@ -374,6 +446,7 @@ int main(int argc, char** argv) {
     }
     RestraintSpec hold;
     hold.on = vm.count("free") == 0;
+    hold.linear = vm.count("linear") != 0;
     hold.period_s = kRestraintFactor * *std::max_element(periods.begin(), periods.end());
     const double speed = Config::load(cl.config_file, sets).number("initial.speed_mps");
     char restraint_text[200];
@@ -466,6 +539,10 @@ int main(int argc, char** argv) {
           j.key("amplitude").value(r.amplitude[u]);
           j.key("rao").value(r.rao[u]);
           j.key("phase_deg").value(r.phase_deg[u]);
+          if (r.has_linear) {
+            j.key("linear_rao").value(r.lin_rao[u]);
+            j.key("linear_phase_deg").value(r.lin_phase_deg[u]);
+          }
           j.end_object();
         }
         j.end_object();
@@ -497,6 +574,11 @@ int main(int argc, char** argv) {
         for (double v : r.rao) std::printf(" %9.4g", v);
         std::printf("%s%s\n", r.converged ? "" : ("  (not converged: " + r.reason + ")").c_str(),
                     r.error.empty() ? "" : ("  " + r.error).c_str());
+        if (r.has_linear) {
+          std::printf("%8s %8s %7s %9s %7s %7s", "", "linear", "", "", "", "");
+          for (double v : r.lin_rao) std::printf(" %9.4g", v);
+          std::printf("  (frequency domain)\n");
+        }
       }
       std::printf("written: %s/rao.csv, rao.json, rao_<motion>.png\n", out.string().c_str());
     }

@@ -315,3 +315,24 @@ TEST(Rao, RestrainedDefaultShipHoldsTheBeamHeadingAtSpeedAndAtRest) {
   EXPECT_NE(b.out.find("\"converged\":true"), std::string::npos) << b.out;
   EXPECT_NEAR(rao_of(b.out, "heave"), 1.0, 0.08);
 }
+
+TEST(Rao, LinearModelInTheTimeDomainMatchesItsFrequencyDomainSolve) {
+  // With forces.model = linear the time-domain run integrates the same constant coefficients
+  // that --linear solves in the frequency domain, [-w^2 (M + A) + i w B + C] X = F (restraint
+  // included): sway, heave and roll agree (measured within 0.3 % on the Wigley model at 1.0 s,
+  // near its heave and roll resonances).
+  const ToolRun r = run_rao("--config " + kScenario + " --periods 1:1:1 --heights 0.01 --heading 90 "
+                            "--linear --set forces.model=linear --out " + ::testing::TempDir() +
+                            "/rao_wigley_linear");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos) << r.out;
+  for (const char* m : {"sway", "heave", "roll"}) {
+    const size_t at = r.out.find(std::string("\"") + m + "\":{");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const double td = number(r.out.substr(at), "rao"), fd = number(r.out.substr(at), "linear_rao");
+    EXPECT_NEAR(td, fd, 0.01 * fd) << m;
+    const double dphase = std::remainder(
+        number(r.out.substr(at), "phase_deg") - number(r.out.substr(at), "linear_phase_deg"), 360.0);
+    EXPECT_NEAR(dphase, 0.0, 3.0) << m;
+  }
+}
