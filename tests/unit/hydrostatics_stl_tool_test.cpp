@@ -306,6 +306,19 @@ TEST(Rao, RestrainedDefaultShipHoldsTheBeamHeadingAtSpeedAndAtRest) {
   EXPECT_NEAR(number(a.out, "mean_heading_deg"), 90.0, 2.0) << a.out;
   EXPECT_NE(a.out.find("\"converged\":true"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find("soft restraint on the heading (at speed)"), std::string::npos) << a.out;
+  // The case: in a 2 m, 12 s beam sea at 3 m/s the free ship turned 90 deg (to head seas)
+  // and reported heave 0.21, roll 0.00005 as of beam seas; held, heave 1.07 and roll 1.57.
+  const ToolRun f = run_rao("--config " + ship + " --periods 12:12:1 --heights 2 --free --out " +
+                            ::testing::TempDir() + "/rao_default_free");
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_GT(std::abs(number(f.out, "mean_heading_deg") - 90.0), 2.0) << f.out;
+  EXPECT_NE(f.out.find("\"converged\":false"), std::string::npos) << f.out;
+  const ToolRun h = run_rao("--config " + ship + " --periods 12:12:1 --heights 2 --out " +
+                            ::testing::TempDir() + "/rao_default_held");
+  ASSERT_EQ(h.status, 0) << h.err;
+  EXPECT_NEAR(number(h.out, "mean_heading_deg"), 90.0, 2.0) << h.out;
+  EXPECT_NE(h.out.find("\"converged\":true"), std::string::npos) << h.out;
+  EXPECT_GT(rao_of(h.out, "roll"), 1.0) << h.out;
   // At rest in a long (16 s, 400 m) beam wave the 20 m ship rides it: heave per wave amplitude
   // tends to 1 (measured 1.04).
   const ToolRun b = run_rao("--config " + ship + " --periods 16:16:1 --heading 90 --speed 0 --out " +
