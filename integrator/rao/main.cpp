@@ -63,7 +63,8 @@ struct Result {
 // The restraint the tool applies by default. Its natural periods are kRestraintFactor times the
 // longest wave period asked for, so at every wave frequency w of the sweep the restraint's
 // stiffness is (w_r / w)^2 <= 1/kRestraintFactor^2 = 1 % of the mode's inertia (m + A) w^2: the
-// first-order sway and yaw it holds are changed by about 1 %, while the slow drift force and
+// first-order sway and yaw it holds are changed by about 1 % (more near the roll resonance, where
+// sway couples with roll: 3 % on the Wigley model at 1.0 s), while the slow drift force and
 // turning moment, which act at zero frequency, are met by the full stiffness. The damping ratio
 // 0.7 (near critical) kills the restraint's own slow oscillation, which the start excites and
 // which no 10-period fit window could tell from a drift, within about one of its periods without
