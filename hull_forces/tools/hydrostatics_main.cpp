@@ -1,7 +1,7 @@
 // shipsim-hydrostatics: the hydrostatic particulars of a hull at a loading condition and its GZ
 // curve (constant displacement, free sinkage, free trim if asked), in calm water or with a regular
 // wave's crest or trough at midship, from the same pressure integration the simulation uses:
-//   shipsim-hydrostatics --hull SPEC (--draft T | --displacement V) --kg KG [--heel 0,5,...,90]
+//   shipsim-hydrostatics --hull SPEC (--draft T | --volume-m3 V) --kg KG [--heel 0:5:90]
 //     [--free-trim] [--wave-height H --wave-length L --crest-at-midship|--trough-at-midship]
 //     [--stations N] [--points-per-side N] [--write-stl FILE] [--json]
 //   shipsim-hydrostatics --config SCENARIO [the options above override the scenario]
@@ -40,11 +40,12 @@ std::string exact(double v) {
   return s.str();
 }
 
-// "0,5,10" or an arithmetic progression "0,5,...,90" [deg].
+// "0,5,10", a range "0:5:90" (start:step:stop, inclusive, as campaign plans write it) or an
+// arithmetic progression "0,5,...,90" [deg].
 std::vector<double> parse_heels(const std::string& text) {
   const std::string allowed =
-      ": expected heel angles in degrees from -180 to 180, comma-separated (\"0,10,30\") or as a "
-      "progression \"0,5,...,90\"";
+      ": expected heel angles in degrees from -180 to 180, comma-separated (\"0,10,30\"), as a "
+      "range start:step:stop (\"0:5:90\") or as a progression \"0,5,...,90\"";
   std::vector<std::string> items;
   std::stringstream ss(text);
   std::string item;
@@ -58,6 +59,27 @@ std::vector<double> parse_heels(const std::string& text) {
     return v;
   };
   std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    // start:step:stop, one range (the campaign plans' syntax, docs/USER_GUIDE.md "Campaigns").
+    const auto c1 = text.find(':'), c2 = text.find(':', c1 + 1);
+    if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos ||
+        text.find(',') != std::string::npos) {
+      throw ConfigError("--heel " + text + allowed);
+    }
+    const double a = number(text.substr(0, c1));
+    const std::string step_text = text.substr(c1 + 1, c2 - c1 - 1);
+    char* end = nullptr;
+    const double step = std::strtod(step_text.c_str(), &end);
+    const double c = number(text.substr(c2 + 1));
+    if (step_text.empty() || *end != '\0' || !(step > 0) || !(c >= a)) {
+      throw ConfigError("--heel " + text + ": a range start:step:stop needs step > 0 and stop >= start");
+    }
+    // Inclusive: stop is in when it lies on the grid (within rounding), as in campaign plans.
+    const double n = std::floor((c - a) / step + 1e-9);
+    if (n > 10000) throw ConfigError("--heel " + text + ": more than 10001 heels");
+    for (int i = 0; i <= static_cast<int>(n); ++i) out.push_back(a + i * step);
+    return out;
+  }
   if (items.size() == 4 && items[2] == "...") {
     const double a = number(items[0]), b = number(items[1]), c = number(items[3]);
     const double step = b - a;
@@ -87,18 +109,20 @@ struct Wave {
 int main(int argc, char** argv) {
   namespace po = boost::program_options;
   const std::string prog = "shipsim-hydrostatics";
-  std::string hull_spec, heel_text = "0,5,...,90";
+  std::string hull_spec, heel_text = "0:5:90";
   int stations = 41, points = 16;
   po::options_description own("shipsim-hydrostatics options");
   own.add_options()
       ("hull", po::value<std::string>(&hull_spec),
        "hull file or built-in spec (box:L=..,B=..,D=.., wigley:L=..,B=..,T=..,D=.., "
        "modified-wigley:...)")
-      ("draft", po::value<double>(), "level-keel draft [m] (exclusive with --displacement)")
-      ("displacement", po::value<double>(), "displaced volume [m^3] (exclusive with --draft)")
+      ("draft", po::value<double>(), "level-keel draft [m] (exclusive with --volume-m3)")
+      ("volume-m3", po::value<double>(),
+       "displaced volume [m^3] (exclusive with --draft); --displacement is a deprecated alias")
       ("kg", po::value<double>(), "height of G above the keel [m]")
       ("heel", po::value<std::string>(&heel_text),
-       "heel angles for GZ [deg]: \"0,10,30\" or \"0,5,...,90\" (default)")
+       "heel angles for GZ [deg]: \"0,10,30\", a range start:step:stop \"0:5:90\" (default; "
+       "inclusive, as in campaign plans) or \"0,5,...,90\"")
       ("free-trim", "GZ with free trim as well as free sinkage (default: trim held at equilibrium)")
       ("wave-height", po::value<double>(),
        "GZ on a regular wave of this height [m] (with --wave-length)")
@@ -119,10 +143,14 @@ int main(int argc, char** argv) {
       "in calm water or on a wave crest or trough (incident pressure with the Smith effect, as\n"
       "the simulation uses). With --scenario FILE (or --config FILE, or FILE alone) the hull, mass and G come from the scenario\n"
       "(ship.hull, ship.mass_kg or ship.draft_m, ship.cog_mesh_m or ship.kg_m/lcg_m, ship.mesh_*);\n"
-      "--hull/--draft/--displacement/--kg override it. Water density 1025 kg/m^3, g = 9.80665 m/s^2 (the project's).\n"
+      "--hull/--draft/--volume-m3/--kg override it. Water density 1025 kg/m^3, g = 9.80665 m/s^2 (the project's).\n"
       "Prints the IMO 2008 IS Code general criteria (Part A 2.2) with value, limit and pass/fail.\n"
       "Example: shipsim-hydrostatics --config scenarios/modified_wigley_stl.ini --free-trim --json";
-  auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
+  // --displacement: the old name of --volume-m3 (a volume, though the word suggests a mass).
+  po::options_description deprecated;
+  deprecated.add_options()("displacement", po::value<double>(), "");
+  auto cl = parse_command_line(argc, argv, prog, purpose, own, false, true, deprecated,
+                               /*lcm_options=*/false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
     // Every mistake is one line naming the option and what is allowed (exit 2).
@@ -137,14 +165,19 @@ int main(int argc, char** argv) {
     if (points < 3 || points > 200) {
       throw ConfigError("--points-per-side " + std::to_string(points) + ": expected 3..200");
     }
-    const bool by_draft = vm.count("draft") > 0, by_volume = vm.count("displacement") > 0;
+    if (vm.count("displacement") && vm.count("volume-m3")) {
+      throw ConfigError("--displacement and --volume-m3 were both given: --displacement is the "
+                        "deprecated name of --volume-m3; give --volume-m3 V [m^3]");
+    }
+    const std::string volume_opt = vm.count("displacement") ? "displacement" : "volume-m3";
+    const bool by_draft = vm.count("draft") > 0, by_volume = vm.count(volume_opt) > 0;
     if (by_draft && by_volume) {
-      throw ConfigError("--draft and --displacement were both given: give --draft T [m] or "
-                        "--displacement V [m^3]");
+      throw ConfigError("--draft and --" + volume_opt + " were both given: give --draft T [m] or "
+                        "--volume-m3 V [m^3]");
     }
     if (!from_scenario && !by_draft && !by_volume) {
-      throw ConfigError("neither --draft nor --displacement was given: give --draft T [m] or "
-                        "--displacement V [m^3]");
+      throw ConfigError("neither --draft nor --volume-m3 was given: give --draft T [m] or "
+                        "--volume-m3 V [m^3]");
     }
     if (!from_scenario && !vm.count("kg")) {
       throw ConfigError("--kg is required: the height of G above the keel [m]");
@@ -178,12 +211,12 @@ int main(int argc, char** argv) {
       overrides.push_back("ship.draft_m=" + exact(d));
       overrides.push_back("ship.mass_kg=");
     } else if (by_volume) {
-      const double v = vm["displacement"].as<double>();
+      const double v = vm[volume_opt].as<double>();
       double d = 0;
       try {
         d = hull::draft_for_volume(g, v);
       } catch (const std::domain_error& e) {
-        throw ConfigError("--displacement " + num(v) + ": " + e.what());
+        throw ConfigError("--" + volume_opt + " " + num(v) + ": " + e.what());
       }
       overrides.push_back("ship.draft_m=" + exact(d));
       overrides.push_back("ship.mass_kg=");
@@ -230,6 +263,10 @@ int main(int argc, char** argv) {
                         " needs a wave: --wave-height H --wave-length L");
     }
 
+    // After every check, so that a refusal stays one line.
+    if (vm.count("displacement")) {
+      std::cerr << prog << ": note: --displacement is deprecated (it is a volume): use --volume-m3\n";
+    }
     if (cl.check_only) return 0;
     hull::Hydrostatics h(g, lc);
     // The mesh integrated over, in hull coordinates (x forward of AP, z above the baseline).
@@ -247,7 +284,7 @@ int main(int argc, char** argv) {
     const bool g_from_cog = given(base, "ship.cog_mesh_m");
     const std::string g_key = g_from_cog ? "ship.cog_mesh_m" : "ship.lcg_m";
     const bool mass_given = !by_draft && !by_volume && given(base, "ship.mass_kg");
-    const std::string mass_key = by_draft ? "--draft" : by_volume ? "--displacement"
+    const std::string mass_key = by_draft ? "--draft" : by_volume ? "--" + volume_opt
                                  : mass_given ? "ship.mass_kg" : "ship.draft_m";
     auto refuse = [&](const std::string& key, const std::string& problem) {
       if (key.rfind("--", 0) == 0) throw ConfigError(key + ": " + problem);
