@@ -11,8 +11,22 @@ namespace po = boost::program_options;
 CommandLine parse_command_line(int argc, char** argv, const std::string& program,
                                const std::string& purpose, const po::options_description& extra,
                                bool needs_config, bool scenario_options,
-                               const po::options_description& hidden_extra) {
+                               const po::options_description& hidden_extra, bool lcm_options) {
   CommandLine cl;
+  if (!lcm_options) {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--") break;
+      for (const char* name : {"--lcm-url", "--force-lcm-url"}) {
+        const std::string opt = name;
+        if (a == opt || a.rfind(opt + "=", 0) == 0) {
+          std::cerr << program << ": unknown option " << opt << ": " << program
+                    << " uses no LCM (it joins no bus); drop " << opt << "\n";
+          std::exit(2);
+        }
+      }
+    }
+  }
   std::string scenario_opt, config_opt, positional;
   po::options_description common("Common options");
   common.add_options()("help,h", "print this help and exit");
@@ -28,10 +42,13 @@ CommandLine parse_command_line(int argc, char** argv, const std::string& program
         ("list-keys", "print every scenario key with its default and meaning, and exit")
         ("check", "validate the configuration, print nothing and exit");
   }
-  common.add_options()("lcm-url", po::value<std::string>(&cl.lcm_url),
-                       "LCM URL (default: $SHIPSIM_LCM_URL, then $LCM_DEFAULT_URL)")
-      ("force-lcm-url", po::value<std::string>(&cl.force_lcm_url),
-       "LCM URL of the force bus (default: $SHIPSIM_FORCE_LCM_URL, then the main URL's port + 1)");
+  if (lcm_options) {
+    common.add_options()("lcm-url", po::value<std::string>(&cl.lcm_url),
+                         "LCM URL (default: $SHIPSIM_LCM_URL, then $LCM_DEFAULT_URL)")
+        ("force-lcm-url", po::value<std::string>(&cl.force_lcm_url),
+         "LCM URL of the force bus (default: $SHIPSIM_FORCE_LCM_URL, then the main URL's port + "
+         "1)");
+  }
   po::options_description all;
   all.add(common).add(extra);
   po::options_description hidden;

@@ -30,12 +30,15 @@ struct CommandLine {
 // not loaded (tools that read logs). With `scenario_options` false the scenario options (--scenario,
 // --config, --set, --check, --list-keys) are not offered at all. A scenario is named by --scenario
 // FILE, its alias --config FILE, or one positional argument (two different ones: exit 2).
-// `hidden_extra` options are parsed but not listed by --help.
+// `hidden_extra` options are parsed but not listed by --help. With `lcm_options` false (tools that
+// use no LCM) --lcm-url and --force-lcm-url are not offered; given, they are refused in one line
+// saying the tool uses no LCM (exit 2).
 CommandLine parse_command_line(int argc, char** argv, const std::string& program,
                                const std::string& purpose,
                                const boost::program_options::options_description& extra = {},
                                bool needs_config = true, bool scenario_options = true,
-                               const boost::program_options::options_description& hidden_extra = {});
+                               const boost::program_options::options_description& hidden_extra = {},
+                               bool lcm_options = true);
 
 // The force bus's URL derived from the main bus's (docs/PROTOCOL.md, "Two buses"): a udpm URL with
 // an explicit port P gets the same group and options on port P + 1 (LCM 1.3.1 separates traffic by

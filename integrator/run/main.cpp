@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
       "Example: shipsim-run scenarios/capsize.ini --method rk4 --out out/capsize\n"
       "Exit status: 0 end or capsize, 1 a failure under way, 2 bad input, 130 interrupted "
       "(SIGINT/SIGTERM: the log and a summary marked interrupted are kept).",
-      own);
+      own, true, true, {}, /*lcm_options=*/false);
   if (cl.vm.count("list-methods")) {
     for (const auto& n : ode::method_names()) std::cout << n << "\n";
     return 0;

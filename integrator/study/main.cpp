@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
                                "--out out/study\n"
                                "Example: shipsim-study scenarios/capsize.ini --methods rk4,radau-iia-3 "
                                "--sweep h=0.05,0.1 --sweep rudder.time_constant_s=0.1,1 --out out/sweep",
-                               own, false);
+                               own, false, true, {}, /*lcm_options=*/false);
   scenario = cl.config_file;  // --scenario, --config or the positional scenario
   return guarded_main(prog, [&]() -> int {
     // Everything is validated before anything runs or is written.

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   const std::string purpose =
       "Integrates a standard ODE test problem and reports accuracy and cost.\n"
       "ARKODE tables for --method arkode:<table>: " + joined(arkode_table_names());
-  auto cl = parse_command_line(argc, argv, prog, purpose, own, false);
+  auto cl = parse_command_line(argc, argv, prog, purpose, own, false, true, {}, false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
     // Every mistake is one line naming the option and what is allowed (exit 2).
