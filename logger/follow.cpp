@@ -22,7 +22,7 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 }
 
-int follow(const std::string& url, int every, double silence_s, std::ostream& out) {
+int follow(const std::string& url, int every, double silence_s, std::ostream& out, double every_s) {
   install_stop_handlers();
   // A viewer is best-effort UDP: every message on the port reaches its socket (force traffic
   // included), so ask for a large receive buffer (the kernel caps it at net.core.rmem_max).
@@ -32,6 +32,7 @@ int follow(const std::string& url, int every, double silence_s, std::ostream& ou
   LcmNode node(listen, "shipsim-log follow");
   std::optional<solver_stats_t> stats;
   std::int64_t last_seq = -1;
+  double next_t = -INFINITY;  // with every_s: the next multiple of it a row is due at
   bool ended = false;
   int exit_code = 0;
   auto last_heard = std::chrono::steady_clock::now();
@@ -52,7 +53,13 @@ int follow(const std::string& url, int every, double silence_s, std::ostream& ou
   node.subscribe<ship_state_t>(channel::kState, [&](const ship_state_t& s) {
     heard();
     // By sequence number, so a re-sent state prints once and a lost one leaves its own row out.
-    if (s.seq % every != 0 || s.seq <= last_seq) return;
+    if (s.seq <= last_seq) return;
+    if (every_s > 0) {
+      if (s.t_s + 1e-9 * every_s < next_t) return;
+      next_t = (std::floor(s.t_s / every_s + 1e-9) + 1) * every_s;
+    } else if (s.seq % every != 0) {
+      return;
+    }
     last_seq = s.seq;
     const bool flag = stats && (stats->stiff_eigen || stats->stiff_beta);
     std::snprintf(line, sizeof line, "%10.2f %6.2f %6.2f %7.2f %10.3f %10.2f %12.4g %8lld %6s %9.3f\n",

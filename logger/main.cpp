@@ -44,8 +44,9 @@ const char* kUsage =
     "  compare A REF [--signals LIST] [--dt S] [--json]\n"
     "                                       mean |A - REF| / max |REF| in percent per signal\n"
     "  plot LOG --out DIR                   PNG figures drawn by gnuplot\n"
-    "  follow [--lcm-url URL] [--every N] [--silence S]\n"
+    "  follow [--lcm-url URL] [--every N | --every DTs] [--silence S]\n"
     "                                       a live table of a running network, every N-th state\n"
+    "                                       (or every DT seconds of simulated time: --every 0.5s)\n"
     "                                       (default 10); ends with the run, or after S s of silence\n"
     "  eigen LOG [--at T1,T2,... | --every DT] [--modes N] [--json] [--png FILE | --out DIR]\n"
     "                                       eigenvalues of the ship's right-hand side (Jacobian by\n"
@@ -372,7 +373,8 @@ int main(int argc, char** argv) {
       ("dt", po::value<double>(&dt), "compare: a uniform grid of this step [s] (default: REF's states)")
       ("out", po::value<std::string>(&out_dir), "plot: output directory")
       ("every", po::value<std::string>(&every_text),
-       "follow: print every N-th state (default 10); eigen: a state every DT [s]")
+       "follow: print every N-th state (default 10), or every DT seconds with a unit (\"0.5s\"); "
+       "eigen: a state every DT seconds (\"2\" or \"2s\")")
       ("at", po::value<std::string>(&eig.at), "eigen: comma-separated times [s]")
       ("modes", po::value<int>(&eig.modes), "eigen: modes listed per time in the table (default 8)")
       ("fd-step", po::value<double>(&eig.fd_step),
@@ -408,11 +410,23 @@ int main(int argc, char** argv) {
                                false, words);
   return guarded_main(prog, [&]() -> int {
     if (command.empty()) throw ConfigError("expected a command and a log (see --help)");
-    if (!every_text.empty() && command != "eigen") {
+    // --every: a number with the unit s is seconds in both follow and eigen; without a unit it
+    // keeps its old meaning (follow: a count of states, eigen: seconds).
+    double every_s = 0;
+    const bool every_in_s = every_text.size() > 1 && every_text.back() == 's';
+    if (every_in_s) {
+      const std::string number = every_text.substr(0, every_text.size() - 1);
+      char* end = nullptr;
+      every_s = std::strtod(number.c_str(), &end);
+      if (*end != '\0' || !(every_s > 0) || !std::isfinite(every_s)) {
+        throw ConfigError("--every " + every_text + ": expected an interval > 0 in seconds, as \"0.5s\"");
+      }
+    } else if (!every_text.empty() && command != "eigen") {
       char* end = nullptr;
       const long v = std::strtol(every_text.c_str(), &end, 10);
       if (*end != '\0' || v < 1 || v > 1000000000) {
-        throw ConfigError("--every " + every_text + ": expected a whole number >= 1");
+        throw ConfigError("--every " + every_text + ": expected a whole number of states >= 1, or "
+                          "seconds with the unit (\"" + every_text + "s\")");
       }
       every = static_cast<int>(v);
     }
@@ -422,7 +436,7 @@ int main(int argc, char** argv) {
       if (every < 1) throw ConfigError("--every " + std::to_string(every) + ": expected a whole number >= 1");
       if (!(silence > 0) || !std::isfinite(silence))
         throw ConfigError("--silence: expected a number of seconds > 0");
-      return logs::follow(cl.lcm_url, every, silence, std::cout);
+      return logs::follow(cl.lcm_url, every, silence, std::cout, every_s);
     }
     const std::size_t want = command == "compare" ? 2 : 1;
     if (logs_in.size() != want) {
@@ -457,12 +471,15 @@ int main(int argc, char** argv) {
     if (command == "plot") return cmd_plot(log, out_dir);
     if (command == "eigen") {
       eig.json = json;
-      if (!every_text.empty()) {
+      if (every_in_s) {
+        eig.every = every_s;
+        eig.every_given = true;
+      } else if (!every_text.empty()) {
         char* end = nullptr;
         eig.every = std::strtod(every_text.c_str(), &end);
         eig.every_given = true;
         if (*end != '\0' || !(eig.every > 0) || !std::isfinite(eig.every)) {
-          throw ConfigError("--every " + every_text + ": expected an interval > 0 [s]");
+          throw ConfigError("--every " + every_text + ": expected an interval > 0 in seconds (\"2\" or \"2s\")");
         }
       }
       if (!out_dir.empty() && eig.png.empty()) {
