@@ -25,7 +25,8 @@ const char* kUsage =
     "       shipsim-view --live --lcm-url URL [--port P]\n"
     "The run in 3-D in a browser: the hull on the logged sea, its six motions, the rudder and the\n"
     "events, with the roll, pitch, heave and rudder histories beside it.\n"
-    "  LOG --out FILE     one self-contained HTML file (opens from file:// with no network)\n"
+    "  LOG --out FILE     one self-contained HTML file (opens from file:// with no network); LOG\n"
+    "                     is a log or a run's directory (its run.lcmlog), as shipsim-log takes\n"
     "  --json             print {\"out\", \"bytes\", \"states\", \"wave_components\"} on stdout\n"
     "  --live             serve the page on http://127.0.0.1:P/ and stream the run on URL to it\n"
     "  --lcm-url URL      the run's LCM URL (live; default $SHIPSIM_LCM_URL, then LCM's default)\n"
@@ -33,6 +34,7 @@ const char* kUsage =
     "  -h, --help         this help\n"
     "Examples:\n"
     "  shipsim-view out/default/run.lcmlog --out out/default/view.html\n"
+    "  shipsim-view out/default --out out/default/view.html\n"
     "  shipsim-view --live --lcm-url udpm://239.255.76.67:7667?ttl=0 --port 8765\n";
 
 // Writes next to the target and renames, so a failed run leaves nothing half-written.
@@ -82,9 +84,15 @@ int main(int argc, char** argv) {
     }
     if (!vm.count("log")) throw ConfigError("a LOG is needed: shipsim-view LOG --out FILE.html (see --help)");
     if (!vm.count("out")) throw ConfigError("--out FILE.html is needed (see --help)");
-    const std::string log = vm["log"].as<std::string>();
+    std::string log = vm["log"].as<std::string>();
     const std::string out = vm["out"].as<std::string>();
-    if (!fs::is_regular_file(log)) throw ConfigError(log + ": no such log file");
+    std::error_code ec;
+    if (fs::is_directory(log, ec)) {  // a run directory, as shipsim-log takes it: its run.lcmlog
+      const fs::path main_log = fs::path(log) / "run.lcmlog";
+      if (!fs::is_regular_file(main_log, ec)) throw ConfigError(log + ": a directory without run.lcmlog");
+      log = main_log.string();
+    }
+    if (!fs::is_regular_file(log, ec)) throw ConfigError(log + ": no such log file");
     view::LogView v;
     try {
       v = view::read_log_view(log);

@@ -1,6 +1,8 @@
 #include "shipsim/view_data.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -28,6 +30,47 @@ void put(std::string& out, double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   out += buf;
+}
+
+// A wave's description for the page's title: each number after '=' with more than 3 significant
+// digits rounded to 3 ("regular H=2.3 m T=4.70153 s" -> "... T=4.70 s"); the rest as written.
+std::string three_digit_description(const std::string& text) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    out += text[i];
+    if (text[i++] != '=') continue;
+    std::size_t j = i;
+    if (j < text.size() && (text[j] == '-' || text[j] == '+')) ++j;
+    int digits = 0;
+    bool nonzero = false, exponent = false;
+    for (; j < text.size(); ++j) {
+      const char ch = text[j];
+      if (ch >= '0' && ch <= '9') {
+        if (ch != '0') nonzero = true;
+        if (nonzero && !exponent) ++digits;
+      } else if (ch == '.' && !exponent) {
+      } else if ((ch == 'e' || ch == 'E') && j > i && !exponent) {
+        exponent = true;
+        if (j + 1 < text.size() && (text[j + 1] == '-' || text[j + 1] == '+')) ++j;
+      } else {
+        break;
+      }
+    }
+    const std::string number = text.substr(i, j - i);
+    char* end = nullptr;
+    const double v = std::strtod(number.c_str(), &end);
+    if (number.empty() || *end != '\0' || digits <= 3 || !std::isfinite(v) || v == 0) continue;
+    int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    const double unit = std::pow(10.0, e - 2);
+    const double r = std::round(v / unit) * unit;
+    e = static_cast<int>(std::floor(std::log10(std::abs(r))));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, 2 - e), r);
+    out += buf;
+    i = j;
+  }
+  return out;
 }
 
 template <class Seq>
@@ -200,6 +243,7 @@ std::string wave_json(const wave_field_t& w) {
   put(out, static_cast<double>(w.utime) * 1e-6);
   out += ",\"field_id\":" + std::to_string(w.field_id);
   out += ",\"description\":" + quoted(w.description);
+  out += ",\"title\":" + quoted(three_digit_description(w.description));
   out += ",\"ramp_s\":";
   put(out, w.ramp_s);
   out += ",\"a\":";

@@ -286,7 +286,7 @@ function fmt(v, d) { return (typeof v === 'number' && isFinite(v)) ? v.toFixed(d
 function setTitle() {
   if (!run) { document.getElementById('title').textContent = 'shipsim view (waiting for the run)'; return; }
   const w = waves.length ? waves[0] : null;
-  const sea = w ? w.description : run.wave_type + ' sea';
+  const sea = w ? (w.title || w.description) : run.wave_type + ' sea';  // title: 3 significant digits
   document.getElementById('title').textContent =
     `${run.scenario}: ${sea}, ${fmt(run.speed_mps, 1)} m/s, heading ${fmt(run.heading_deg, 0)}\u00b0 (waves at ${fmt(run.relative_heading_deg, 0)}\u00b0 relative)`;
   document.title = 'shipsim view: ' + run.scenario;
