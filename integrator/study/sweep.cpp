@@ -184,6 +184,19 @@ void write_sweep_markdown(const Sweep& s, std::ostream& out, const std::string& 
       << " s (autopilot.sample_s) where they are not; " << s.runs.size() << " runs on " << s.jobs << " workers in "
       << fmt(s.wall_total_s, 1) << " s. Eigenvalue test: eq. 43–44 (h|λ| beyond the method's "
       << "bound); β test: eq. 39. Wall time: the run's integration (runs share the cores).\n\n";
+  out << "Legend: a test column reads \"t = T s (N steps)\" when the test fired (first at T) and "
+         "\"no (N steps)\" when it did not; N counts the steps whose own test passed the bound "
+         "(eigenvalue: h|λ| beyond it; β: the second error estimate below the first). A few such "
+         "steps do not fire a test: the β test fires after integrator.beta_successes steps in "
+         "succession (15, paper eq. 39–42), the eigenvalue test at the first step with "
+         "integrator.stiffness_counting = each-step or after DOPRI5's 15 hits without 6 clean "
+         "steps between with = dopri. So \"no (2 steps)\" is 2 isolated steps, not stiffness.\n\n";
+  if (!figures_dir.empty()) {
+    out << "Figures: the capsize time is coloured by its relative deviation from the method's "
+           "median over the grid, (t − median)/median in ppm, on a scale of at least ±1000 ppm "
+           "(±0.1 %), with the median and the range in seconds in the panel's title: a spread of "
+           "a few ppm stays pale instead of spanning the whole colour scale.\n\n";
+  }
   for (const auto& method : s.methods) {
     out << "### " << method << "\n\n|";
     for (const auto& a : s.axes) out << " " << a.key << " |";
@@ -231,13 +244,29 @@ bool write_sweep_heatmaps(const Sweep& s, const std::filesystem::path& dir) {
     gp << ")\n";
   };
   for (const auto& method : s.methods) {
+    // The capsize times' median, range and largest relative deviation, for the colour scale: the
+    // cells are coloured by (t - median) / median in ppm on a scale of at least +-1000 ppm, so a
+    // spread of a few ppm (53.9662-53.9673 s) does not span the whole palette.
+    std::vector<double> times;
+    for (const auto& run : s.runs) {
+      const MethodResult& r = run.result;
+      if (r.method == method && r.error.empty() && r.capsized) times.push_back(r.capsize_time_s);
+    }
+    std::sort(times.begin(), times.end());
+    const double median = times.empty() ? NAN
+                          : times.size() % 2 ? times[times.size() / 2]
+                                             : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+    double max_ppm = 0;
+    for (double t : times) max_ppm = std::max(max_ppm, std::abs((t - median) / median * 1e6));
+    const double scale_ppm = std::max(1000.0, std::ceil(max_ppm));
     // One filled box per cell (gnuplot's `with image` needs a 2 x 2 grid at least; a one-axis
     // sweep is a single row). Cells by grid index: column 1 x index, 2 y index, 3 capsize time (NaN none/failed), 4 max
     // h|lambda| (log10), 5 the cell's label.
     const std::string dat = "sweep_" + stem(method) + ".dat";
     {
       std::ofstream d(dir / dat);
-      d << "# ix iy capsize_time_s log10_max_h_lambda label_capsize label_h_lambda\n";
+      d << "# ix iy capsize_ppm_from_median log10_max_h_lambda label_capsize label_h_lambda "
+           "capsize_time_s\n";
       for (const auto& run : s.runs) {
         const MethodResult& r = run.result;
         if (r.method != method) continue;
@@ -247,11 +276,14 @@ bool write_sweep_heatmaps(const Sweep& s, const std::filesystem::path& dir) {
         const std::string flags = std::string(r.stiff_eigen ? " E" : "") + (r.stiff_beta ? " B" : "");
         lab += flags;
         lab2 += flags;
+        const bool capsized = r.error.empty() && r.capsized;
         d << ix << " " << iy << " "
-          << (r.error.empty() && r.capsized ? fmt(r.capsize_time_s, 6) : std::string("NaN")) << " "
+          << (capsized ? fmt((r.capsize_time_s - median) / median * 1e6, 3) : std::string("NaN"))
+          << " "
           << (r.error.empty() && r.max_h_lambda > 0 ? fmt(std::log10(r.max_h_lambda), 6)
                                                     : std::string("NaN"))
-          << " \"" << lab << "\" \"" << lab2 << "\"\n";
+          << " \"" << lab << "\" \"" << lab2 << "\" "
+          << (capsized ? fmt(r.capsize_time_s, 6) : std::string("NaN")) << "\n";
       }
     }
     gp << "set output 'sweep_" << stem(method) << ".png'\nset datafile missing 'NaN'\n"
@@ -263,9 +295,15 @@ bool write_sweep_heatmaps(const Sweep& s, const std::filesystem::path& dir) {
     tics('x', 0, nx);
     tics('y', 1, ny);
     gp << "set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')\n"
-       << "set title 'capsize time [s] (blank: no capsize)'\nset cblabel 'capsize time [s]'\n"
+       << "set title 'capsize time: (t - median)/median [ppm]; median "
+       << (times.empty() ? std::string("-") : fmt_g(median, 7)) << " s, range "
+       << (times.empty() ? std::string("-")
+                         : fmt_g(times.front(), 7) + "-" + fmt_g(times.back(), 7) + " s (" +
+                               fmt(max_ppm, 0) + " ppm)")
+       << " (blank: no capsize)'\nset cblabel '(t - median)/median [ppm]'\n"
+       << "set cbrange [" << -scale_ppm << ":" << scale_ppm << "]\n"
        << "plot '" << dat << "' u 1:2:(0.5):(0.5):3 w boxxyerror fs solid 1.0 lc palette notitle, '' u 1:2:5 w labels notitle\n"
-       << "set title 'max h|lambda| (log10)'\nset cblabel 'log10 max h|lambda|'\n"
+       << "set title 'max h|lambda| (log10)'\nset cblabel 'log10 max h|lambda|'\nset autoscale cb\n"
        << "plot '" << dat << "' u 1:2:(0.5):(0.5):4 w boxxyerror fs solid 1.0 lc palette notitle, '' u 1:2:6 w labels notitle\n"
        << "unset multiplot\n";
   }
