@@ -115,6 +115,9 @@ shipsim_net_test(eigen_tool eigen_tool.sh PARALLEL)
 # The front doors (issue 17): one option family, defaults from any directory, one-line refusals,
 # warnings, interruption keeping the log and the summary, help, summary and CSV formats.
 shipsim_net_test(front_doors front_doors.sh)
+# Issue 26, items 6 and 8: ranges, --volume-m3, --every in seconds, shipsim-view DIR, no --lcm-url
+# where no LCM is used, the sweep heat map in ppm and its legend, the viewer title at 3 digits.
+shipsim_net_test(doors_round2 doors_round2.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
 target_link_libraries(blowup_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
