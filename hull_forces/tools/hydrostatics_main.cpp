@@ -9,6 +9,7 @@
 // (docs/references/capsize_physics.md §1.1) are evaluated on a 1-degree GZ curve to 90 degrees.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -71,8 +72,11 @@ std::vector<double> parse_heels(const std::string& text) {
     char* end = nullptr;
     const double step = std::strtod(step_text.c_str(), &end);
     const double c = number(text.substr(c2 + 1));
-    if (step_text.empty() || *end != '\0' || !(step > 0) || !(c >= a)) {
-      throw ConfigError("--heel " + text + ": a range start:step:stop needs step > 0 and stop >= start");
+    // A step beyond stop - start leaves only start: most likely shipsim-rao's A:B:N (a count).
+    if (step_text.empty() || *end != '\0' || !(step > 0) || !(c >= a) || (c > a && step > c - a)) {
+      throw ConfigError("--heel " + text + ": a range start:step:stop needs step > 0 and stop >= " +
+                        "start (the middle is the step, as in campaign plans; A:B:N with a count " +
+                        "is shipsim-rao's --periods)");
     }
     // Inclusive: stop is in when it lies on the grid (within rounding), as in campaign plans.
     const double n = std::floor((c - a) / step + 1e-9);
@@ -190,6 +194,12 @@ int main(int argc, char** argv) {
     }
     // The scenario (or the defaults and --set) with the command line's hull and resolution.
     std::vector<std::string> overrides = cl.overrides;
+    // A hull file named on the command line is where the user's shell finds it (not beside the
+    // default scenario, as a scenario's relative ship.hull is).
+    std::error_code ec;
+    if (!hull_spec.empty() && std::filesystem::is_regular_file(hull_spec, ec)) {
+      hull_spec = std::filesystem::absolute(hull_spec, ec).string();
+    }
     if (!hull_spec.empty()) overrides.push_back("ship.hull=" + hull_spec);
     if (vm.count("stations") || !from_scenario) {
       overrides.push_back("ship.stations=" + std::to_string(stations));

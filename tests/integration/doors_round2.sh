@@ -18,6 +18,15 @@ check "--heel 0:10:60 = --heel 0,10,...,60" \
   bash -c "[ -s '$TMP/heel_range.json' ] && cmp -s '$TMP/heel_range.json' '$TMP/heel_prog.json'"
 expect_error "hydrostatics --heel 0:-5:90" "--heel 0:-5:90" "$HS" --hull "$FV" --draft 2.65 --kg 2.65 --heel 0:-5:90
 expect_error "hydrostatics --heel 0:5" "--heel 0:5" "$HS" --hull "$FV" --draft 2.65 --kg 2.65 --heel 0:5
+expect_error "hydrostatics --heel 0:90:19 (shipsim-rao's A:B:N)" "A:B:N with a count is shipsim-rao's" \
+  "$HS" --hull "$FV" --draft 2.65 --kg 2.65 --heel 0:90:19
+# A relative --hull is found from the current directory (it was looked for under hulls/).
+(cd "$ROOT" && "$HS" --hull hulls/fishing_vessel.hull --draft 2.65 --kg 2.65 --heel 0,10,...,60 --json) \
+  > "$TMP/heel_rel.json" 2> "$TMP/rel.err"
+rc=$?
+check "hydrostatics --hull hulls/fishing_vessel.hull from the repository: exit 0 ($(cat "$TMP/rel.err"))" [ $rc = 0 ]
+check "--hull RELATIVE = --hull ABSOLUTE" \
+  bash -c "[ \"\$(jq -c 'del(.source)' '$TMP/heel_rel.json')\" = \"\$(jq -c 'del(.source)' '$TMP/heel_prog.json')\" ]"
 "$HS" --help > "$TMP/hs.help"
 check "hydrostatics --help names start:step:stop" grep -q 'start:step:stop' "$TMP/hs.help"
 
