@@ -118,6 +118,8 @@ shipsim_net_test(front_doors front_doors.sh)
 # Issue 26, items 6 and 8: ranges, --volume-m3, --every in seconds, shipsim-view DIR, no --lcm-url
 # where no LCM is used, the sweep heat map in ppm and its legend, the viewer title at 3 digits.
 shipsim_net_test(doors_round2 doors_round2.sh)
+# The README's tour from an STL hull to a campaign, each command taken from README.md (issue 26).
+shipsim_net_test(readme_tour readme_tour.sh)
 # A numerical blow-up (non-finite forces from t = 2 s) stops the run with time, method and step.
 shipsim_unit_test(blowup_test unit/blowup_test.cpp)
 target_link_libraries(blowup_test PRIVATE shipsim_integrator shipsim_hull shipsim_autopilot shipsim_lcm)
