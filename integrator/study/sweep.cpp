@@ -186,11 +186,12 @@ void write_sweep_markdown(const Sweep& s, std::ostream& out, const std::string& 
       << "bound); β test: eq. 39. Wall time: the run's integration (runs share the cores).\n\n";
   out << "Legend: a test column reads \"t = T s (N steps)\" when the test fired (first at T) and "
          "\"no (N steps)\" when it did not; N counts the steps whose own test passed the bound "
-         "(eigenvalue: h|λ| beyond it; β: the second error estimate below the first). A few such "
-         "steps do not fire a test: the β test fires after integrator.beta_successes steps in "
-         "succession (15, paper eq. 39–42), the eigenvalue test at the first step with "
-         "integrator.stiffness_counting = each-step or after DOPRI5's 15 hits without 6 clean "
-         "steps between with = dopri. So \"no (2 steps)\" is 2 isolated steps, not stiffness.\n\n";
+         "(eigenvalue: h|λ| beyond it; β: the second error estimate below the first). Isolated "
+         "steps do not fire a test: the β test fires after 15 such steps in succession (paper "
+         "eq. 39–42); the eigenvalue test fires at the first one with "
+         "integrator.stiffness_counting = each-step (the default), after DOPRI5's 15 hits "
+         "without 6 clean steps between with = dopri. So \"no (2 steps)\" is 2 isolated steps, "
+         "not stiffness.\n\n";
   if (!figures_dir.empty()) {
     out << "Figures: the capsize time is coloured by its relative deviation from the method's "
            "median over the grid, (t − median)/median in ppm, on a scale of at least ±1000 ppm "
@@ -295,12 +296,12 @@ bool write_sweep_heatmaps(const Sweep& s, const std::filesystem::path& dir) {
     tics('x', 0, nx);
     tics('y', 1, ny);
     gp << "set palette defined (0 '#2c7bb6', 0.5 '#ffffbf', 1 '#d7191c')\n"
-       << "set title 'capsize time: (t - median)/median [ppm]; median "
+       << "set title \"capsize time: (t - median)/median [ppm]\\nmedian "
        << (times.empty() ? std::string("-") : fmt_g(median, 7)) << " s, range "
        << (times.empty() ? std::string("-")
                          : fmt_g(times.front(), 7) + "-" + fmt_g(times.back(), 7) + " s (" +
                                fmt(max_ppm, 0) + " ppm)")
-       << " (blank: no capsize)'\nset cblabel '(t - median)/median [ppm]'\n"
+       << "; blank: no capsize\"\nset cblabel '(t - median)/median [ppm]'\n"
        << "set cbrange [" << -scale_ppm << ":" << scale_ppm << "]\n"
        << "plot '" << dat << "' u 1:2:(0.5):(0.5):3 w boxxyerror fs solid 1.0 lc palette notitle, '' u 1:2:5 w labels notitle\n"
        << "set title 'max h|lambda| (log10)'\nset cblabel 'log10 max h|lambda|'\nset autoscale cb\n"

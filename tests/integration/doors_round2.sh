@@ -108,6 +108,7 @@ gp=$(find "$TMP/sweep" -name 'sweep.gp' | head -1)
 check "sweep.md explains \"no (N steps)\"" grep -q 'no (N steps)' "$md"
 check "sweep.md says the heat map is in ppm of the median" grep -q 'ppm' "$md"
 check "sweep.gp: capsize colour in ppm of the median" grep -q "cblabel '(t - median)/median \[ppm\]'" "$gp"
-check "sweep.gp: a fixed colour scale of at least 1000 ppm" grep -qE 'set cbrange \[-[0-9.e+]+:[0-9.e+]+\]' "$gp"
+check "sweep.gp: a fixed colour scale of at least 1000 ppm ($(grep cbrange "$gp"))" \
+  bash -c "grep -m1 'set cbrange' '$gp' | tr -d '[]' | awk -F'[ :]' '{ exit !(\$3 <= -1000 && \$4 >= 1000) }'"
 check "sweep.gp: the range in seconds in the title" grep -q "median [0-9.]* s, range [0-9.]*-[0-9.]* s" "$gp"
 finish
