@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
   auto cl = parse_command_line(argc, argv, prog,
                                "Times HullModel::force and PressureIntegrator::integrate against "
                                "the number of sections and wave components.",
-                               own, false);
+                               own, false, true, {}, /*lcm_options=*/false);
   return guarded_main(prog, [&]() -> int {
     const auto stations = parse_list(stations_text, "stations", 3, 401);
     const auto components = parse_list(components_text, "components", 0, 100000);

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   auto cl = parse_command_line(argc, argv, "shipsim-mesh-force-bench",
                                "Pressure integration cost of an STL hull against its facet count.\n"
                                "Example: shipsim-mesh-force-bench --repeats 7 --json",
-                               own, false);
+                               own, false, true, {}, /*lcm_options=*/false);
   return guarded_main("shipsim-mesh-force-bench", [&]() -> int {
     if (repeats < 1 || repeats > 101) throw ConfigError("--repeats: expected 1..101");
     const std::pair<int, int> res[3] = {{17, 14}, {33, 29}, {65, 60}};

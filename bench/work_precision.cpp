@@ -954,7 +954,7 @@ int main(int argc, char** argv) {
   auto cl = parse_command_line(argc, argv, prog,
                                "Work-precision and per-step measurements for bench/work_precision.sh "
                                "(--mode ladder|fixed|report).",
-                               own, true);
+                               own, true, true, {}, /*lcm_options=*/false);
   const auto& vm = cl.vm;
   return guarded_main(prog, [&]() -> int {
     if (cl.check_only) return 0;
