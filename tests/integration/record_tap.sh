@@ -12,6 +12,33 @@ scenario_copy "$ROOT/scenarios/default.ini" "$TMP/default.ini"
 port=$(( 20000 + RANDOM % 40000 ))
 url="udpm://239.255.76.67:$port?ttl=0"
 
+# Both recorders read the kernel's receive time (SO_TIMESTAMP). Linux turns arrival stamps on for
+# the whole machine only from a deferred work item once the first socket asks for them; a datagram
+# that arrives before is stamped when each socket reads it, so two readers differ (seen once in
+# 20 runs beside two CPU hogs). Hold a stamping socket open for the whole test and wait until a
+# datagram read 50 ms after its arrival carries its arrival time.
+python3 - "$TMP/stamps.ready" <<'PY' &
+import socket, sys, time, struct
+SO_TIMESTAMP = getattr(socket, 'SO_TIMESTAMP', 29)  # Linux's value; also the cmsg type
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+s.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMP, 1)
+s.bind(('127.0.0.1', 0))
+deadline = time.time() + 30
+while time.time() < deadline:
+    sent = time.time()
+    s.sendto(b'x', s.getsockname())
+    time.sleep(0.05)
+    _, anc, _, _ = s.recvmsg(16, 64)
+    stamp = next((struct.unpack('ll', d[:16]) for l, t, d in anc if t == SO_TIMESTAMP), None)
+    if stamp and stamp[0] + stamp[1] / 1e6 - sent < 0.025:
+        open(sys.argv[1], 'w').close()
+        break
+time.sleep(3600)  # keeps the stamps on; killed at the end of the test
+PY
+stamper=$!
+trap 'kill $stamper 2> /dev/null' EXIT
+for _ in $(seq 1 300); do [ -f "$TMP/stamps.ready" ] && break; sleep 0.1; done
+check "the kernel stamps datagrams on arrival" [ -f "$TMP/stamps.ready" ]
 lcm-logger --lcm-url="$url" -f -q "$TMP/lcm-logger.lcmlog" 2> /dev/null &
 logger=$!
 for _ in $(seq 1 100); do [ -f "$TMP/lcm-logger.lcmlog" ] && break; sleep 0.02; done
@@ -36,9 +63,18 @@ in_order() {  # every line of $2 is a line of $1, in the same order
 import sys
 tap = open(sys.argv[1]).read().splitlines(); ref = open(sys.argv[2]).read().splitlines()
 i = 0
-for line in ref:
+for k, line in enumerate(ref):
+    start = i
     while i < len(tap) and tap[i] != line: i += 1
-    if i == len(tap): sys.exit(1)
+    if i == len(tap):
+        # Say which event has no match, and the tap's events of the same channel and payload
+        # from where the search began (with their receive times), for the failure's log.
+        key = line.rsplit(' ', 1)[0] if line.count(' ') >= 2 else line
+        near = [(j, t.rsplit(' ', 1)[-1]) for j, t in enumerate(tap[start:], start) if t.startswith(key)][:5]
+        print('in_order: lcm-logger event %d of %d (%s ..., time %s) not in the tap after its event %d; '
+              'same channel and payload in the tap at %s' % (k, len(ref), line[:40], line.rsplit(' ', 1)[-1],
+              start, near), file=sys.stderr)
+        sys.exit(1)
     i += 1
 PY
 }
