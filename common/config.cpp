@@ -150,8 +150,9 @@ std::function<std::string(const std::string&)> matrix6() {
            "spaces, or empty for the value from the hull";
   };
 }
-// Empty, or exactly `n` comma-separated numbers (each >= 0 when `non_negative`); `what` names them.
-std::function<std::string(const std::string&)> numbers(std::size_t n, bool non_negative_only,
+// Empty, or exactly `n` comma-separated numbers, each as `sign` allows; `what` names them.
+enum class Sign { kAny, kNonNegative, kPositive };
+std::function<std::string(const std::string&)> numbers(std::size_t n, Sign sign,
                                                       const std::string& what) {
   return [=](const std::string& s) -> std::string {
     if (s.empty()) return "";
@@ -162,29 +163,12 @@ std::function<std::string(const std::string&)> numbers(std::size_t n, bool non_n
     bool ok = items.size() == n && s.back() != ',';
     for (const auto& it : items) {
       double v = 0;
-      ok = ok && parse_double(it, v) && (!non_negative_only || v >= 0);
+      ok = ok && parse_double(it, v) &&
+           (sign == Sign::kAny || (sign == Sign::kPositive ? v > 0 : v >= 0));
     }
-    return ok ? "" : std::to_string(n) + " comma-separated " +
-                         (non_negative_only ? "numbers >= 0 " : "numbers ") + what +
-                         ", or empty";
-  };
-}
-// Empty, or exactly 3 comma-separated numbers, each > 0 (`positive_only`) or >= 0.
-std::function<std::string(const std::string&)> three_numbers(bool positive_only,
-                                                            const std::string& what) {
-  return [=](const std::string& s) -> std::string {
-    if (s.empty()) return "";
-    std::vector<std::string> items;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ',')) items.push_back(trim(item));
-    bool ok = items.size() == 3 && s.back() != ',';
-    for (const auto& it : items) {
-      double v = 0;
-      ok = ok && parse_double(it, v) && (positive_only ? v > 0 : v >= 0);
-    }
-    return ok ? "" : std::string("3 comma-separated numbers ") + (positive_only ? "> 0 " : ">= 0 ") +
-                         what + ", or empty";
+    const char* allowed = sign == Sign::kAny ? "numbers " : sign == Sign::kPositive ? "numbers > 0 "
+                                                                                   : "numbers >= 0 ";
+    return ok ? "" : std::to_string(n) + " comma-separated " + allowed + what + ", or empty";
   };
 }
 // Empty, or a comma list of degrees of freedom (surge, sway, heave, roll, pitch, yaw).
@@ -298,16 +282,16 @@ std::vector<KeySpec> build_schema() {
       {"ship.mass_kg", "", "mass of the ship [kg] (instead of ship.draft_m): draft and trim follow "
        "from the mass and G", optional_positive("ship.draft_m")},
       {"ship.cog_mesh_m", "", "STL hull: G in the mesh's own coordinates as written in the file "
-       "(instead of ship.kg_m and ship.lcg_m)", numbers(3, false, "x,y,z (the file's units)")},
+       "(instead of ship.kg_m and ship.lcg_m)", numbers(3, Sign::kAny, "x,y,z (the file's units)")},
       {"ship.radii_of_gyration_m", "", "radii of gyration about G [m] (instead of the *_over_b and "
-       "*_over_l keys)", numbers(3, true, "kxx,kyy,kzz [m]")},
+       "*_over_l keys)", numbers(3, Sign::kNonNegative, "kxx,kyy,kzz [m]")},
       {"ship.added_mass", "", "diagonal added mass about G, replacing strip theory [kg, kg m^2]",
-       numbers(6, false, "a11,a22,a33,a44,a55,a66 [kg, kg m^2]")},
+       numbers(6, Sign::kAny, "a11,a22,a33,a44,a55,a66 [kg, kg m^2]")},
       {"ship.damping_linear", "", "linear damping about G, replacing every computed radiation and "
-       "roll damping term [N s/m, N m s]", numbers(6, true, "b1,...,b6 [N s/m, N m s]")},
+       "roll damping term [N s/m, N m s]", numbers(6, Sign::kNonNegative, "b1,...,b6 [N s/m, N m s]")},
       {"ship.damping_quadratic", "", "quadratic damping about G (with ship.damping_linear or alone; "
        "replaces the computed terms too) [N s^2/m^2, N m s^2]",
-       numbers(6, true, "c1,...,c6 [N s^2/m^2, N m s^2]")},
+       numbers(6, Sign::kNonNegative, "c1,...,c6 [N s^2/m^2, N m s^2]")},
       {"ship.stations", "41", "sections of the hull mesh", integer_in(3, 401)},
       {"ship.points_per_side", "16", "contour points per half section", integer_in(3, 200)},
       {"ship.draft_m", "", "draft at G's station [m]; empty: the hull file's design draft",
@@ -366,11 +350,11 @@ std::vector<KeySpec> build_schema() {
        "soft horizontal restraint holding the initial position and heading (earth frame): natural "
        "periods Tx,Ty,Tpsi [s] of earth x, y and heading, k = (m + A)(2 pi / T)^2 with the mass "
        "and added mass of that mode (I_zz + A66 for the heading); empty: free",
-       three_numbers(true, "Tx,Ty,Tpsi [s]")},
+       numbers(3, Sign::kPositive, "Tx,Ty,Tpsi [s]")},
       {"station_keeping.damping_ratio", "",
        "the restraint's damping, fractions of critical zx,zy,zpsi: c = 2 zeta sqrt(k (m + A)) "
        "[-] (with station_keeping.period_s); empty: 0,0,0",
-       three_numbers(false, "zx,zy,zpsi [-]")},
+       numbers(3, Sign::kNonNegative, "zx,zy,zpsi [-]")},
       {"forces.orbital_velocity", "on",
        "on: the rudder and the propeller see the incident wave's orbital velocity at the rudder, "
        "the hull's manoeuvring forces its surge component at the lateral-force point (the "

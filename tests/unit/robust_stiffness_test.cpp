@@ -13,6 +13,7 @@
 #include <string>
 
 #include "shipsim/integrator.hpp"
+#include "stiffness_problems.hpp"
 
 using namespace shipsim::ode;
 
@@ -38,27 +39,8 @@ struct Linear final : Problem {
   }
   double lambda;
 };
-struct VanDerPol final : Problem {
-  int size() const override { return 2; }
-  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
-    for (int i = 0; i < n; ++i) {
-      F(0, i) = Y(1, i);
-      F(1, i) = 1000.0 * (1 - Y(0, i) * Y(0, i)) * Y(1, i) - Y(0, i);
-    }
-  }
-};
-struct Kepler final : Problem {
-  int size() const override { return 4; }
-  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
-    for (int i = 0; i < n; ++i) {
-      const double r3 = std::pow(Y(0, i) * Y(0, i) + Y(1, i) * Y(1, i), 1.5);
-      F(0, i) = Y(2, i);
-      F(1, i) = Y(3, i);
-      F(2, i) = -Y(0, i) / r3;
-      F(3, i) = -Y(1, i) / r3;
-    }
-  }
-};
+using test_odes::Kepler;
+using test_odes::VanDerPol;
 struct Outcome {
   Statistics stats;
   Vec y;
@@ -121,7 +103,7 @@ TEST(RobustStiffness, ALinearStiffModeIsConfirmedAtItsEigenvalue) {
 }
 
 TEST(RobustStiffness, VanDerPolStaysStiff) {
-  VanDerPol p;
+  VanDerPol p(1000.0);
   Vec y0(2);
   y0 << 2.0, 0.0;
   const Outcome paper = run(p, "higham-hall", y0, 2.0, 0, kPaper);

@@ -13,35 +13,14 @@
 #include "shipsim/config.hpp"
 #include "shipsim/integrator.hpp"
 #include "shipsim/simulation.hpp"
+#include "stiffness_problems.hpp"
 
 using namespace shipsim;
 using namespace shipsim::ode;
 
 namespace {
-struct VanDerPol final : Problem {
-  explicit VanDerPol(double m) : mu(m) {}
-  int size() const override { return 2; }
-  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
-    for (int i = 0; i < n; ++i) {
-      F(0, i) = Y(1, i);
-      F(1, i) = mu * (1 - Y(0, i) * Y(0, i)) * Y(1, i) - Y(0, i);
-    }
-  }
-  double mu;
-};
-// The Kepler orbit at eccentricity 0.5: smooth, non-stiff, with a strongly varying step size.
-struct Kepler final : Problem {
-  int size() const override { return 4; }
-  void rhs(int n, const double*, const Eigen::Ref<const Mat>& Y, Eigen::Ref<Mat> F) override {
-    for (int i = 0; i < n; ++i) {
-      const double r3 = std::pow(Y(0, i) * Y(0, i) + Y(1, i) * Y(1, i), 1.5);
-      F(0, i) = Y(2, i);
-      F(1, i) = Y(3, i);
-      F(2, i) = -Y(0, i) / r3;
-      F(3, i) = -Y(1, i) / r3;
-    }
-  }
-};
+using test_odes::Kepler;
+using test_odes::VanDerPol;
 Statistics run(Problem& p, const std::string& method, const Vec& y0, double T, bool dopri) {
   auto integ = make_integrator(method);
   SolverOptions o;
