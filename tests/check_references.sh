@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every citation in the repository resolves inside the repository (issue 27 item 4): a user of the
 # project has only the repository, so
-#  1. nothing may cite the engineers' reference folder beside the checkout (../shared);
+#  1. nothing may cite the engineers' reference folder beside the checkout (its name is built in the loop below, so this file cites nothing);
 #  2. every `docs/references/<file>.md` exists, and every section it is cited with
 #     (`docs/references/<file>.md §N`, also `§N and §M`) is a heading of that file;
 #  3. the reference topics are cited by their path, not by a bare file name;
