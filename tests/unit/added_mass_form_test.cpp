@@ -7,20 +7,14 @@
 
 #include <cmath>
 
+#include "constant_forces.hpp"
 #include "shipsim/ship_dynamics.hpp"
 
 using namespace shipsim;
 
 namespace {
 
-struct ConstantForces final : ForceSource {
-  Vector6 tau;
-  void forces(int n, const double*, const Eigen::Ref<const ode::Mat>&,
-              Eigen::Ref<ForceMatrix> F) override {
-    for (int i = 0; i < n; ++i) F.col(i) << tau, 0.0;
-    ++calls_;
-  }
-};
+using test_forces::ConstantForces;
 
 // A ship at rest (no Coriolis terms), heave-pitch coupled by a_35 = a_53 = c sqrt(M33 M55):
 // the Jacobi matrix of the (heave, pitch) block has eigenvalues +-c.

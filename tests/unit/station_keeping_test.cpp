@@ -11,6 +11,7 @@
 
 #include "in_process_run.hpp"
 #include "inprocess.hpp"
+#include "constant_forces.hpp"
 #include "shipsim/config.hpp"
 #include "shipsim/hull_model.hpp"
 #include "shipsim/integrator.hpp"
@@ -51,14 +52,7 @@ Eigen::Vector3d mean_offsets(const std::vector<StateSample>& s) {
 }
 
 // Blocked DOFs against a hand-made reduced solve: a ship with every added-mass coupling filled.
-struct ConstantForces final : ForceSource {
-  Vector6 tau;
-  void forces(int n, const double*, const Eigen::Ref<const ode::Mat>&,
-              Eigen::Ref<ForceMatrix> F) override {
-    for (int i = 0; i < n; ++i) F.col(i) << tau, 0.0;
-    ++calls_;
-  }
-};
+using test_forces::ConstantForces;
 
 HullProperties coupled_ship() {
   HullProperties p;
